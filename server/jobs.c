@@ -252,6 +252,9 @@ static void *worker_main(void *arg)
 {
     slot *s = arg;
     wtd_jobs *q = s->q;
+    char name[16];
+    snprintf(name, sizeof name, "wtd-worker-%d", s->index);
+    wtd_thread_name(name);
     for (;;) {
         pthread_mutex_lock(&q->mu);
         while (!q->count && !q->stopping) pthread_cond_wait(&q->work, &q->mu);
@@ -284,6 +287,7 @@ static void *worker_main(void *arg)
 static void *supervisor_main(void *arg)
 {
     wtd_jobs *q = arg;
+    wtd_thread_name("wtd-supervisor");
     pthread_mutex_lock(&q->mu);
     while (q->alive > 0 || !q->stopping) {
         double now = wtd_mono_s();

@@ -3,6 +3,7 @@
  * the HTTP front, then waits for SIGTERM or SIGINT and shuts down in order: stop accepting,
  * refuse new submissions, let running jobs finish within the grace period (the rest go back
  * to 'accepted'), answer the requests in flight, close the store. */
+#include <malloc.h>
 #include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
@@ -36,6 +37,11 @@ int main(int argc, char **argv)
         return 0;
     }
     wt_init();
+    /* glibc returns the top of a thread's heap to the kernel (madvise) whenever more than
+     * M_TRIM_THRESHOLD (128 KiB by default) is free there; the store's writer and the HTTP
+     * threads free that much after almost every group commit, and the trim-then-fault cycle
+     * took a third of the writer's time. 8 MiB per arena keeps the memory bound. */
+    mallopt(M_TRIM_THRESHOLD, 8 << 20);
 
     /* every thread created from here on inherits this mask; main takes the signals */
     sigset_t sigs;

@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "embed.h"
+#include "util.h"
 
 const char *const wtd_status_names[5] = {"accepted", "running", "succeeded", "failed", "dismissed"};
 
@@ -527,6 +528,7 @@ static void complete_all(wtd_store *s, wtd_op *list, int failed)
 static void *writer_main(void *arg)
 {
     wtd_store *s = arg;
+    wtd_thread_name("wtd-writer");
     for (;;) {
         pthread_mutex_lock(&s->mu);
         while (!s->head && !s->stopping) pthread_cond_wait(&s->have_work, &s->mu);

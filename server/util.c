@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/prctl.h>
 #include <time.h>
 
 int64_t wtd_now_ms(void)
@@ -28,6 +29,13 @@ double wtd_thread_cpu_s(void)
     struct timespec ts;
     if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return 0.0;
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+void wtd_thread_name(const char *name)
+{
+    char n[16];
+    snprintf(n, sizeof n, "%s", name);
+    prctl(PR_SET_NAME, n, 0, 0, 0);
 }
 
 void wtd_sha256_hex(char out[WTD_SHA256_HEX], size_t n, const void *const *data, const size_t *len)

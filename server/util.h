@@ -13,6 +13,8 @@ int64_t wtd_now_ms(void);
 double wtd_mono_s(void);
 /* CPU seconds used by the calling thread. */
 double wtd_thread_cpu_s(void);
+/* Names the calling thread (at most 15 characters are kept), for top -H, perf and gdb. */
+void wtd_thread_name(const char *name);
 
 #define WTD_SHA256_HEX 65 /* 64 hex digits + NUL */
 /* SHA-256 of the concatenation of n (data, len) parts, as 64 lower-case hex digits in out. */
