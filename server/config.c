@@ -22,6 +22,7 @@ void wtd_config_default(wtd_config *c)
     c->queue_max = 10000;
     c->job_timeout_s = 300;
     c->grace_s = 30;
+    c->running_delay_s = 0.1;
     c->body_max = WT_CASE_MAX_BYTES;
     c->sync_full = 1;
     c->conn_timeout_s = 30;
@@ -37,10 +38,13 @@ void wtd_config_usage(void)
           "           [--http-threads N] [--queue-max N] [--job-timeout S] [--grace S]\n"
           "           [--body-max BYTES] [--sync full|normal] [--token-file PATH]\n"
           "           [--conn-timeout S] [--conn-limit N] [--per-ip-limit N] [--list-max N]\n"
-          "           [--batch-max N] [--routes] [--version] [--help]\n"
+          "           [--batch-max N] [--running-delay S] [--routes] [--version] [--help]\n"
           "Defaults: --listen 127.0.0.1:8080 --db var/wt.db --workers <cores> --sync full.\n"
           "--sync full fsyncs every group commit (an accepted job survives power loss);\n"
-          "--sync normal does not (it survives a crash of wtd, not of the machine).\n",
+          "--sync normal does not (it survives a crash of wtd, not of the machine).\n"
+          "--running-delay S (default 0.1): a job is written 'running' to the store once it\n"
+          "has run S seconds; a quicker one goes from 'accepted' to its result in one write\n"
+          "(GET always shows the live state; 0 writes 'running' as every job starts).\n",
           stderr);
 }
 
@@ -115,6 +119,11 @@ static int set_opt(wtd_config *c, const char *name, const char *v, char *err, si
     if (!strcmp(name, "job-timeout")) {
         if (set_real(name, v, 0.001, 86400 * 7, &d, err, errsz)) return -1;
         c->job_timeout_s = d;
+        return 0;
+    }
+    if (!strcmp(name, "running-delay")) {
+        if (set_real(name, v, 0, 3600, &d, err, errsz)) return -1;
+        c->running_delay_s = d;
         return 0;
     }
     if (!strcmp(name, "grace")) {

@@ -13,6 +13,7 @@ typedef struct wtd_config {
     int queue_max;           /* 10000 accepted jobs waiting */
     double job_timeout_s;    /* 300 */
     double grace_s;          /* 30: SIGTERM waits this long for running jobs */
+    double running_delay_s;  /* 0.1: a job is written 'running' once it has run this long */
     size_t body_max;         /* 1 MiB */
     int sync_full;           /* 1 (synchronous=FULL); "normal" = 0 */
     char token_file[512];    /* "" = no token */

@@ -23,13 +23,14 @@ typedef struct wtd_engine {
      * every other failure is an invalid case with err->path naming the field. */
     wt_status (*parse)(const char *text, size_t len, void **out, wt_error *err);
     void (*case_free)(void *c);
-    /* Canonical text of the resolved case (what the idempotency hash is taken of), and the
-     * resolved case as a compact document; caller frees both with free(). NULL: no memory. */
+    /* Canonical text of the resolved case: what the idempotency hash is taken of and what
+     * the store keeps as the resolved case (caller frees with free(); NULL: no memory). */
     char *(*canonical)(const void *c);
-    char *(*resolved)(const void *c);
-    /* Solves c; on success *result_json is the result document (caller frees). pg carries
-     * the progress callback, the cancel flag and, on return, the error and the counters. */
-    wt_status (*run)(const void *c, char **result_json, wt_progress *pg);
+    /* Solves c; on success *result_json is the result document (caller frees). *methods_json
+     * (may be NULL; set on success, caller frees) is a small JSON object naming the method
+     * and model of each result section that has one, for provenance. pg carries the progress
+     * callback, the cancel flag and, on return, the error and the counters. */
+    wt_status (*run)(const void *c, char **result_json, char **methods_json, wt_progress *pg);
     /* Converts section of a stored result document into format ("csv", "vtk", "stl", ...):
      * *buf (caller frees) of *len bytes with media type *media (static string). NULL when the
      * solver has no exporter; WT_ENOTFOUND when the section is not in the result,
@@ -37,9 +38,12 @@ typedef struct wtd_engine {
     wt_status (*export_section)(const char *result_json, size_t len, const char *section,
                                 const char *format, char **buf, size_t *blen, const char **media,
                                 wt_error *err);
-    /* Optional extra provenance for a case (materials and reference calibrations used):
-     * a new reference, or NULL. */
-    json_t *(*provenance)(const void *c);
+    /* Optional, for provenance: the names of the library entries a case uses,
+     * {"materials": [names], "reference_calibration": name} (new reference, or NULL), and the
+     * whole library of this build, {"materials": {name: entry}, "reference_calibrations":
+     * {name: entry}} (new reference, or NULL), recorded once per start of the server. */
+    json_t *(*used)(const void *c);
+    json_t *(*library)(void);
     /* The material library: name NULL gives the array of every entry, else the entry of that
      * name or NULL when unknown (new references). suggest (may be NULL) gives the nearest
      * library name to a misspelt one, or NULL. */

@@ -24,15 +24,36 @@ static wt_status e_parse(const char *text, size_t len, void **out, wt_error *err
 
 static void e_case_free(void *c) { wt_case_free(c); }
 static char *e_canonical(const void *c) { return wt_case_canonical(c); }
-static char *e_resolved(const void *c) { return wtd_json_text(wt_case_resolved(c), 1); }
 
-static wt_status e_run(const void *c, char **result_json, wt_progress *pg)
+/* {"penetration": {"method": "closed_form", "model": "1dof"}, "waves": {"model": ...}, ...}:
+ * the "method" and "model" members of every section of the result that has them. */
+static char *methods_of(json_t *result)
+{
+    json_t *m = json_object();
+    const char *k;
+    json_t *sec;
+    json_object_foreach(result, k, sec) {
+        json_t *method = json_object_get(sec, "method"), *model = json_object_get(sec, "model");
+        if (!json_is_string(method) && !json_is_string(model)) continue;
+        json_t *o = json_object();
+        if (json_is_string(method)) json_object_set(o, "method", method);
+        if (json_is_string(model)) json_object_set(o, "model", model);
+        json_object_set_new(m, k, o);
+    }
+    char *text = json_dumps(m, JSON_COMPACT | JSON_SORT_KEYS);
+    json_decref(m);
+    return text;
+}
+
+static wt_status e_run(const void *c, char **result_json, char **methods_json, wt_progress *pg)
 {
     wt_result *r = NULL;
     *result_json = NULL;
+    if (methods_json) *methods_json = NULL;
     wt_status st = wt_run(c, &r, pg);
     if (st != WT_OK) return st;
     *result_json = wtd_json_text(wt_result_json(r), 0);
+    if (methods_json) *methods_json = methods_of(wt_result_json(r));
     wt_result_free(r);
     if (!*result_json) return wt_error_set(&pg->err, WT_ENOMEM, "", "cannot serialise the result");
     return WT_OK;
@@ -52,28 +73,31 @@ static wt_status e_export(const char *result_json, size_t len, const char *secti
     return st;
 }
 
-/* Adds the library entry of material name (if it is one) to obj. */
-static void add_material(json_t *obj, const char *name)
+/* Adds name to the array names when it is a library material not listed yet. */
+static void add_material(json_t *names, const char *name)
 {
-    if (!name || json_object_get(obj, name)) return;
-    const wt_material *m = wt_material_find(name);
-    if (m) json_object_set_new(obj, name, wt_material_to_json(m));
+    if (!name || !wt_material_find(name)) return;
+    size_t i;
+    json_t *v;
+    json_array_foreach(names, i, v)
+        if (!strcmp(json_string_value(v), name)) return;
+    json_array_append_new(names, json_string(name));
 }
 
 /* A material member of a resolved case: a name, or an object with "name" or "material". */
-static void add_material_value(json_t *obj, json_t *v)
+static void add_material_value(json_t *names, json_t *v)
 {
-    if (json_is_string(v)) add_material(obj, json_string_value(v));
+    if (json_is_string(v)) add_material(names, json_string_value(v));
     else if (json_is_object(v)) {
-        add_material(obj, json_string_value(json_object_get(v, "name")));
-        add_material(obj, json_string_value(json_object_get(v, "material")));
+        add_material(names, json_string_value(json_object_get(v, "name")));
+        add_material(names, json_string_value(json_object_get(v, "material")));
     }
 }
 
-static json_t *e_provenance(const void *c)
+static json_t *e_used(const void *c)
 {
     json_t *res = wt_case_resolved(c); /* borrowed */
-    json_t *mats = json_object();
+    json_t *mats = json_array();
     json_t *proj = json_object_get(res, "projectile");
     add_material_value(mats, json_object_get(proj, "material"));
     size_t i;
@@ -85,14 +109,29 @@ static json_t *e_provenance(const void *c)
     const char *ref = json_string_value(json_object_get(json_object_get(res, "retardation"), "reference"));
     const wt_retard_ref *r = ref ? wt_retard_ref_find(ref) : NULL;
     if (r) {
-        json_object_set_new(out, "reference_calibration",
+        json_object_set_new(out, "reference_calibration", json_string(r->name));
+        add_material(mats, r->target);
+    }
+    return out;
+}
+
+static json_t *e_library(void)
+{
+    json_t *mats = json_object(), *refs = json_object();
+    for (size_t i = 0; i < wt_material_count(); i++) {
+        const wt_material *m = wt_material_at(i);
+        json_object_set_new(mats, m->name, wt_material_to_json(m));
+    }
+    for (const char *const *n = wt_retard_ref_names(); *n; n++) {
+        const wt_retard_ref *r = wt_retard_ref_find(*n);
+        if (!r) continue;
+        json_object_set_new(refs, r->name,
                             json_pack("{s:s, s:f, s:f, s:f, s:f, s:f, s:f, s:s, s:s}", "name", r->name, "alpha_mps2",
                                       r->coef.alpha, "beta_per_s", r->coef.beta, "gamma_per_m", r->coef.gamma,
                                       "diameter_m", r->diameter, "projectile_density_kgpm3", r->projectile_density,
                                       "mass_kg", r->mass, "target", r->target, "source", r->source ? r->source : ""));
-        add_material(mats, r->target);
     }
-    return out;
+    return json_pack("{s:o, s:o}", "materials", mats, "reference_calibrations", refs);
 }
 
 static json_t *e_materials(const char *name)
@@ -126,10 +165,10 @@ static const wtd_engine engine = {
     .parse = e_parse,
     .case_free = e_case_free,
     .canonical = e_canonical,
-    .resolved = e_resolved,
     .run = e_run,
     .export_section = e_export,
-    .provenance = e_provenance,
+    .used = e_used,
+    .library = e_library,
     .materials = e_materials,
     .material_suggest = e_material_suggest,
     .calibrate = e_calibrate,

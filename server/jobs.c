@@ -1,14 +1,22 @@
 /* jobs.c - the worker pool: queue of accepted job ids, N solver threads, a supervisor that
- * enforces the per-job time limit, and the draining stop (see jobs.h).
+ * enforces the per-job time limit and records long runs as 'running', and the draining stop
+ * (see jobs.h).
  *
- * A worker marks its job 'running' (asynchronously: the store applies operations in order,
- * so the later 'succeeded' can never overtake it), loads the case as submitted, parses and
- * solves it, and posts one FINISH operation that sets the final status and inserts result
- * and provenance in the same transaction. The worker does not wait for that commit: the next
- * job starts while the writer batches. Should the process die first, the job is still
- * 'running' in the store, goes back to 'accepted' at the next start and is solved again; the
- * result row is keyed by job id and inserted only by the FINISH that moves a job out of
- * 'running', so a job never has two results.
+ * A worker takes a job with its parsed case when the submission handed it over (at most
+ * cases_max of them wait in memory), else loads the case as submitted from the store and
+ * parses it; it solves it and posts one FINISH operation that sets the final status and
+ * inserts result and provenance in the same transaction. The worker does not wait for that
+ * commit: the next job starts while the writer batches.
+ *
+ * 'running' is written only for a job that has run running_delay_s: the supervisor posts the
+ * START then. A quicker job goes from 'accepted' to its final status in the one FINISH, which
+ * then records started_ms and the attempt; GET answers merge the live state of the workers,
+ * so a client sees 'running' either way. Should the process die first, the job is 'running'
+ * or still 'accepted' in the store, 'accepted' again at the next start, and solved again;
+ * the result row is keyed by job id and inserted only by the FINISH that moves a job out of
+ * 'accepted' or 'running', so a job never has two results. The START of a job is always
+ * queued to the store before its FINISH or REQUEUE (the worker waits for a START being
+ * posted), so a late START never overtakes them.
  */
 #include "jobs.h"
 
@@ -23,11 +31,17 @@
 
 enum { CANCEL_NONE = 0, CANCEL_DISMISS = 1, CANCEL_TIMEOUT = 2, CANCEL_SHUTDOWN = 3 };
 
+enum { START_NONE = 0, START_POSTING = 1, START_POSTED = 2 };
+
 typedef struct slot {
-    int64_t job_id; /* 0: idle (guarded by q->mu) */
+    int64_t job_id; /* 0: idle (guarded by q->mu, as are the fields down to finishing) */
     volatile int cancel;
     int reason;
     double deadline;
+    double started_mono;  /* when the job started (monotonic s) */
+    int64_t started_ms;   /* the same, ms since the epoch */
+    int start_state;      /* START_*: the 'running' write of the supervisor */
+    int finishing;        /* the worker is posting the final write: no START any more */
     atomic_int progress;
     const char *stage;
     int index;
@@ -35,16 +49,28 @@ typedef struct slot {
     struct wtd_jobs *q;
 } slot;
 
+/* A parsed case handed over by the submission, with the hashes provenance names. */
+typedef struct handoff {
+    void *c;
+    char case_sha256[65], hash[65];
+} handoff;
+
+typedef struct qitem {
+    int64_t id;
+    handoff *h; /* NULL: the worker loads the case from the store */
+} qitem;
+
 struct wtd_jobs {
     wtd_jobs_config cfg;
     wtd_store *store;
     const wtd_engine *eng;
     wtd_metrics *metrics;
     pthread_mutex_t mu;
-    pthread_cond_t work, tick;
-    int64_t *ring;
+    pthread_cond_t work, tick, posted;
+    qitem *ring;
     size_t cap, head, count;
     int reserved;
+    int cases, cases_reserved; /* parsed cases in the ring, places taken for more */
     int stopping, stopped;
     long loaded;
     int alive;
@@ -56,11 +82,11 @@ struct wtd_jobs {
 
 /* ---- queue (mu held) ---- */
 
-static int ring_push(wtd_jobs *q, int64_t id)
+static int ring_push(wtd_jobs *q, qitem it)
 {
     if (q->count == q->cap) {
         size_t cap = q->cap ? 2 * q->cap : 1024;
-        int64_t *r = malloc(cap * sizeof *r);
+        qitem *r = malloc(cap * sizeof *r);
         if (!r) return -1;
         for (size_t i = 0; i < q->count; i++) r[i] = q->ring[(q->head + i) % q->cap];
         free(q->ring);
@@ -68,29 +94,38 @@ static int ring_push(wtd_jobs *q, int64_t id)
         q->cap = cap;
         q->head = 0;
     }
-    q->ring[(q->head + q->count) % q->cap] = id;
+    q->ring[(q->head + q->count) % q->cap] = it;
     q->count++;
     return 0;
 }
 
-static int64_t ring_pop(wtd_jobs *q)
+static qitem ring_pop(wtd_jobs *q)
 {
-    int64_t id = q->ring[q->head];
+    qitem it = q->ring[q->head];
     q->head = (q->head + 1) % q->cap;
     q->count--;
-    return id;
+    return it;
 }
 
-static int ring_remove(wtd_jobs *q, int64_t id)
+/* Takes job id out of the ring into *out; 1 found, 0 not there. */
+static int ring_remove(wtd_jobs *q, int64_t id, qitem *out)
 {
     for (size_t i = 0; i < q->count; i++) {
-        if (q->ring[(q->head + i) % q->cap] != id) continue;
+        if (q->ring[(q->head + i) % q->cap].id != id) continue;
+        *out = q->ring[(q->head + i) % q->cap];
         for (size_t k = i; k + 1 < q->count; k++)
             q->ring[(q->head + k) % q->cap] = q->ring[(q->head + k + 1) % q->cap];
         q->count--;
         return 1;
     }
     return 0;
+}
+
+static void handoff_free(wtd_jobs *q, handoff *h)
+{
+    if (!h) return;
+    q->eng->case_free(h->c);
+    free(h);
 }
 
 /* ---- asynchronous store operations owned by a heap block ---- */
@@ -133,37 +168,70 @@ static void on_progress(void *user, double percent, const char *stage)
     s->stage = stage;
 }
 
-static void run_one(slot *s, int64_t id)
+/* The worker is about to post the final write of its job: from here on the supervisor posts
+ * no START for it, and one it is posting now is queued first. */
+static void begin_finish(slot *s)
+{
+    wtd_jobs *q = s->q;
+    pthread_mutex_lock(&q->mu);
+    s->finishing = 1;
+    while (s->start_state == START_POSTING) pthread_cond_wait(&q->posted, &q->mu);
+    pthread_mutex_unlock(&q->mu);
+}
+
+static void run_one(slot *s, qitem it)
 {
     wtd_jobs *q = s->q;
     const wtd_engine *eng = q->eng;
-    post_simple(q, WTD_OP_START, id);
-
-    wtd_job job;
-    char *text = NULL;
-    size_t len = 0;
-    if (wtd_store_get_job(q->store, id, &job) != 0 ||
-        wtd_store_get_text(q->store, id, WTD_TEXT_CASE, &text, &len) != 0) {
-        fprintf(stderr, "wtd: job %lld: cannot read it from the store\n", (long long)id);
-        free(text);
-        return; /* stays 'running' until the next start puts it back */
+    int64_t id = it.id;
+    if (q->cfg.running_delay_s <= 0) {
+        pthread_mutex_lock(&q->mu);
+        s->start_state = START_POSTED;
+        pthread_mutex_unlock(&q->mu);
+        post_simple(q, WTD_OP_START, id);
     }
-    int64_t t0 = wtd_now_ms();
-    double m0 = wtd_mono_s(), c0 = wtd_thread_cpu_s();
+
+    int64_t t0 = s->started_ms;
+    double m0 = s->started_mono, c0 = wtd_thread_cpu_s();
     wt_progress pg;
     wt_progress_init(&pg);
     pg.report = on_progress;
     pg.user = s;
     pg.cancel = &s->cancel;
     void *c = NULL;
-    char *result = NULL, *resolved = NULL;
-    json_t *used = NULL;
-    wt_status st = eng->parse(text, len, &c, &pg.err);
-    free(text);
+    char case_sha[65], hash[65];
+    int attempt = 1;
+    wt_status st;
+    if (it.h) { /* submitted to this process: never started before */
+        c = it.h->c;
+        memcpy(case_sha, it.h->case_sha256, sizeof case_sha);
+        memcpy(hash, it.h->hash, sizeof hash);
+        free(it.h);
+        st = WT_OK;
+    } else {
+        wtd_job job;
+        char *text = NULL;
+        size_t len = 0;
+        if (wtd_store_get_job(q->store, id, &job) != 0 ||
+            wtd_store_get_text(q->store, id, WTD_TEXT_CASE, &text, &len) != 0) {
+            fprintf(stderr, "wtd: job %lld: cannot read it from the store\n", (long long)id);
+            free(text);
+            return; /* stays as it is until the next start puts it back */
+        }
+        attempt = job.attempts + 1;
+        memcpy(case_sha, job.case_sha256, sizeof case_sha);
+        memcpy(hash, job.hash, sizeof hash);
+        st = eng->parse(text, len, &c, &pg.err);
+        free(text);
+    }
+    char *result = NULL, *methods = NULL, *used_text = NULL;
     if (st == WT_OK) {
-        resolved = eng->resolved(c);
-        if (eng->provenance) used = eng->provenance(c);
-        st = eng->run(c, &result, &pg);
+        if (eng->used) {
+            json_t *used = eng->used(c);
+            if (used) used_text = json_dumps(used, JSON_COMPACT);
+            json_decref(used);
+        }
+        st = eng->run(c, &result, &methods, &pg);
         if (st != WT_OK && pg.err.status == WT_OK) wt_error_set(&pg.err, st, "", "%s", wt_strerror(st));
     }
     eng->case_free(c);
@@ -176,18 +244,19 @@ static void run_one(slot *s, int64_t id)
     q->ewma_s = q->ewma_s > 0 ? 0.9 * q->ewma_s + 0.1 * wall : wall;
     pthread_mutex_unlock(&q->mu);
 
+    begin_finish(s);
     if (st == WT_ECANCELED && reason == CANCEL_SHUTDOWN) {
         free(result);
-        free(resolved);
-        json_decref(used);
+        free(methods);
+        free(used_text);
         post_simple(q, WTD_OP_REQUEUE, id);
         return;
     }
     owned_op *o = calloc(1, sizeof *o);
     if (!o) {
         free(result);
-        free(resolved);
-        json_decref(used);
+        free(methods);
+        free(used_text);
         return;
     }
     const char *final;
@@ -207,21 +276,20 @@ static void run_one(slot *s, int64_t id)
         final = "failed";
         snprintf(msg, sizeof msg, "%s", pg.err.message[0] ? pg.err.message : wt_strerror(st));
     }
-    wtd_prov_in pin = {.job_id = id, .attempt = job.attempts + 1, .status = final,
-                       .case_sha256 = job.case_sha256, .hash = job.hash, .resolved_json = resolved,
-                       .used = used, .pg = &pg, .started_ms = t0, .finished_ms = t1, .wall_s = wall,
-                       .cpu_s = cpu, .host = q->cfg.host, .worker = s->index};
-    o->prov = wtd_provenance_text(eng, &pin);
-    free(resolved);
-    json_decref(used);
+    wtd_prov_in pin = {.job_id = id, .attempt = attempt, .status = final, .case_sha256 = case_sha, .hash = hash,
+                       .used_json = used_text, .methods_json = methods, .pg = &pg, .started_ms = t0,
+                       .finished_ms = t1, .wall_s = wall, .cpu_s = cpu, .worker = s->index};
+    o->prov = wtd_provenance_job(&pin);
+    free(methods);
+    free(used_text);
     o->result = result;
     o->op.kind = WTD_OP_FINISH;
     o->op.job_id = id;
     o->op.now_ms = t1;
+    o->op.started_ms = t0;
     o->op.status = final;
     o->op.progress = st == WT_OK ? 100 : atomic_load(&s->progress);
     o->op.message = NULL;
-    /* message must outlive the call: keep it in the error slot of the op via error_message */
     o->op.result_json = result;
     o->op.provenance_json = o->prov;
     if (st != WT_OK) o->op.error_code = reason == CANCEL_TIMEOUT ? "timeout" : wt_status_code(st);
@@ -239,12 +307,10 @@ static void run_one(slot *s, int64_t id)
         }
     }
     o->op.done = owned_done;
-    pthread_mutex_lock(&q->mu);
     if (q->metrics) {
         for (int i = 0; i < 5; i++)
             if (!strcmp(final, wtd_status_names[i])) atomic_fetch_add(&q->metrics->jobs_finished[i], 1);
     }
-    pthread_mutex_unlock(&q->mu);
     wtd_store_post(q->store, &o->op);
 }
 
@@ -263,17 +329,22 @@ static void *worker_main(void *arg)
             pthread_mutex_unlock(&q->mu);
             return NULL;
         }
-        int64_t id = ring_pop(q);
-        s->job_id = id;
+        qitem it = ring_pop(q);
+        if (it.h) q->cases--;
+        s->job_id = it.id;
         s->cancel = 0;
         s->reason = CANCEL_NONE;
         s->stage = "starting";
+        s->start_state = START_NONE;
+        s->finishing = 0;
         atomic_store(&s->progress, 0);
-        s->deadline = q->cfg.job_timeout_s > 0 ? wtd_mono_s() + q->cfg.job_timeout_s : 0;
+        s->started_mono = wtd_mono_s();
+        s->started_ms = wtd_now_ms();
+        s->deadline = q->cfg.job_timeout_s > 0 ? s->started_mono + q->cfg.job_timeout_s : 0;
         q->running++;
         pthread_mutex_unlock(&q->mu);
 
-        run_one(s, id);
+        run_one(s, it);
 
         pthread_mutex_lock(&q->mu);
         s->job_id = 0;
@@ -283,7 +354,10 @@ static void *worker_main(void *arg)
     }
 }
 
-/* Raises the cancel flag of every job past its deadline, every 10 ms, until stop. */
+/* Every 10 ms until stop: raises the cancel flag of every job past its deadline, and records
+ * as 'running' every job that has run running_delay_s (the post happens outside the lock,
+ * since it may wait for room in the store's queue; the worker waits for it, see
+ * begin_finish). */
 static void *supervisor_main(void *arg)
 {
     wtd_jobs *q = arg;
@@ -296,6 +370,23 @@ static void *supervisor_main(void *arg)
             if (s->job_id && s->deadline > 0 && now > s->deadline && s->reason == CANCEL_NONE) {
                 s->reason = CANCEL_TIMEOUT;
                 s->cancel = 1;
+            }
+            if (s->job_id && s->start_state == START_NONE && !s->finishing &&
+                now - s->started_mono >= q->cfg.running_delay_s) {
+                int64_t id = s->job_id, t = s->started_ms;
+                s->start_state = START_POSTING;
+                pthread_mutex_unlock(&q->mu);
+                owned_op *o = calloc(1, sizeof *o);
+                if (o) {
+                    o->op.kind = WTD_OP_START;
+                    o->op.job_id = id;
+                    o->op.now_ms = t;
+                    o->op.done = owned_done;
+                    wtd_store_post(q->store, &o->op);
+                }
+                pthread_mutex_lock(&q->mu);
+                s->start_state = START_POSTED;
+                pthread_cond_broadcast(&q->posted);
             }
         }
         struct timespec ts;
@@ -312,7 +403,22 @@ static void *supervisor_main(void *arg)
 static void load_one(void *user, int64_t id)
 {
     wtd_jobs *q = user;
-    if (ring_push(q, id) != 0) fprintf(stderr, "wtd: out of memory queueing job %lld\n", (long long)id);
+    if (ring_push(q, (qitem){id, NULL}) != 0) fprintf(stderr, "wtd: out of memory queueing job %lld\n", (long long)id);
+}
+
+/* Records this start of the server with the static part of provenance; -1 when it failed. */
+static int record_start(wtd_jobs *q)
+{
+    wtd_op op;
+    memset(&op, 0, sizeof op);
+    op.kind = WTD_OP_SERVER_START;
+    op.now_ms = wtd_now_ms();
+    char *text = wtd_provenance_static(q->eng, q->cfg.host, op.now_ms);
+    if (!text) return -1;
+    op.provenance_json = text;
+    enum wtd_op_rc rc = wtd_store_exec(q->store, &op);
+    free(text);
+    return rc == WTD_RC_OK ? 0 : -1;
 }
 
 int wtd_jobs_start(const wtd_jobs_config *cfg, wtd_store *store, const wtd_engine *eng,
@@ -326,15 +432,24 @@ int wtd_jobs_start(const wtd_jobs_config *cfg, wtd_store *store, const wtd_engin
     }
     q->cfg = *cfg;
     if (q->cfg.workers < 1) q->cfg.workers = 1;
+    if (q->cfg.cases_max <= 0) q->cfg.cases_max = 64;
+    if (q->cfg.running_delay_s < 0) q->cfg.running_delay_s = 0;
     q->store = store;
     q->eng = eng;
     q->metrics = metrics;
     pthread_mutex_init(&q->mu, NULL);
     pthread_cond_init(&q->work, NULL);
     pthread_cond_init(&q->tick, NULL);
+    pthread_cond_init(&q->posted, NULL);
     q->slots = calloc((size_t)q->cfg.workers, sizeof *q->slots);
     if (!q->slots) {
         snprintf(err, errsz, "out of memory");
+        free(q);
+        return -1;
+    }
+    if (record_start(q) != 0) {
+        snprintf(err, errsz, "cannot record the server start in the store");
+        free(q->slots);
         free(q);
         return -1;
     }
@@ -394,7 +509,46 @@ void wtd_jobs_enqueue(wtd_jobs *q, int64_t id)
 {
     pthread_mutex_lock(&q->mu);
     if (q->reserved > 0) q->reserved--;
-    if (ring_push(q, id) != 0) fprintf(stderr, "wtd: out of memory queueing job %lld\n", (long long)id);
+    if (ring_push(q, (qitem){id, NULL}) != 0) fprintf(stderr, "wtd: out of memory queueing job %lld\n", (long long)id);
+    pthread_cond_signal(&q->work);
+    pthread_mutex_unlock(&q->mu);
+}
+
+int wtd_jobs_case_reserve(wtd_jobs *q)
+{
+    pthread_mutex_lock(&q->mu);
+    int ok = q->cases + q->cases_reserved < q->cfg.cases_max && !q->stopping;
+    if (ok) q->cases_reserved++;
+    pthread_mutex_unlock(&q->mu);
+    return ok;
+}
+
+void wtd_jobs_case_release(wtd_jobs *q)
+{
+    pthread_mutex_lock(&q->mu);
+    if (q->cases_reserved > 0) q->cases_reserved--;
+    pthread_mutex_unlock(&q->mu);
+}
+
+void wtd_jobs_enqueue_case(wtd_jobs *q, int64_t id, void *c, const char *case_sha256, const char *hash)
+{
+    handoff *h = c ? malloc(sizeof *h) : NULL;
+    if (h) {
+        h->c = c;
+        snprintf(h->case_sha256, sizeof h->case_sha256, "%s", case_sha256);
+        snprintf(h->hash, sizeof h->hash, "%s", hash);
+    } else {
+        q->eng->case_free(c); /* the worker parses it again */
+    }
+    pthread_mutex_lock(&q->mu);
+    if (q->reserved > 0) q->reserved--;
+    if (q->cases_reserved > 0) q->cases_reserved--;
+    if (ring_push(q, (qitem){id, h}) != 0) {
+        fprintf(stderr, "wtd: out of memory queueing job %lld\n", (long long)id);
+        handoff_free(q, h);
+    } else if (h) {
+        q->cases++;
+    }
     pthread_cond_signal(&q->work);
     pthread_mutex_unlock(&q->mu);
 }
@@ -434,7 +588,7 @@ int wtd_jobs_retry_after(wtd_jobs *q)
     return s < 1 ? 1 : s > 3600 ? 3600 : s;
 }
 
-int wtd_jobs_live(wtd_jobs *q, int64_t id, int *progress, char *stage, size_t stagesz)
+int wtd_jobs_live(wtd_jobs *q, int64_t id, int *progress, char *stage, size_t stagesz, int64_t *started_ms)
 {
     int found = 0;
     pthread_mutex_lock(&q->mu);
@@ -443,6 +597,7 @@ int wtd_jobs_live(wtd_jobs *q, int64_t id, int *progress, char *stage, size_t st
         if (s->job_id != id) continue;
         *progress = atomic_load(&s->progress);
         if (stage) snprintf(stage, stagesz, "%s", s->stage ? s->stage : "");
+        if (started_ms) *started_ms = s->started_ms;
         found = 1;
         break;
     }
@@ -453,9 +608,14 @@ int wtd_jobs_live(wtd_jobs *q, int64_t id, int *progress, char *stage, size_t st
 int wtd_jobs_cancel(wtd_jobs *q, int64_t id)
 {
     int r = 0;
+    qitem it = {0, NULL};
     pthread_mutex_lock(&q->mu);
-    if (ring_remove(q, id)) {
+    if (ring_remove(q, id, &it)) {
         r = 1;
+        if (it.h) {
+            q->cases--;
+            handoff_free(q, it.h);
+        }
     } else {
         for (int i = 0; i < q->cfg.workers; i++) {
             slot *s = &q->slots[i];
@@ -511,9 +671,11 @@ void wtd_jobs_free(wtd_jobs *q)
 {
     if (!q) return;
     wtd_jobs_stop(q, 0);
+    while (q->count) handoff_free(q, ring_pop(q).h);
     pthread_mutex_destroy(&q->mu);
     pthread_cond_destroy(&q->work);
     pthread_cond_destroy(&q->tick);
+    pthread_cond_destroy(&q->posted);
     free(q->slots);
     free(q->ring);
     free(q);

@@ -22,9 +22,14 @@ typedef struct wtd_jobs_config {
     int queue_max;        /* accepted jobs waiting before submissions get 429 */
     double job_timeout_s; /* a run longer than this is cancelled and fails with "timeout" */
     const char *host;     /* recorded in provenance */
+    double running_delay_s; /* a job is recorded 'running' in the store once it has run this
+                             * long (0: as it starts); shorter runs go from 'accepted' straight
+                             * to their final status in one write */
+    int cases_max;        /* parsed cases held with queued jobs (0: a default of 64) */
 } wtd_jobs_config;
 
-/* Starts the pool and enqueues the store's accepted jobs. 0, or -1 with a message in err. */
+/* Starts the pool, records this start of the server (the static part of provenance) in the
+ * store and enqueues the store's accepted jobs. 0, or -1 with a message in err. */
 int wtd_jobs_start(const wtd_jobs_config *cfg, wtd_store *store, const wtd_engine *eng,
                    wtd_metrics *metrics, wtd_jobs **out, char *err, size_t errsz);
 
@@ -32,8 +37,18 @@ int wtd_jobs_start(const wtd_jobs_config *cfg, wtd_store *store, const wtd_engin
  * Every place taken is given back by wtd_jobs_enqueue() or wtd_jobs_release(). */
 int wtd_jobs_reserve(wtd_jobs *q);
 void wtd_jobs_release(wtd_jobs *q);
-/* Hands a committed accepted job to the workers (using a place taken with reserve). */
+/* Hands a committed accepted job to the workers (using a place taken with reserve); the
+ * worker reads its case from the store and parses it. */
 void wtd_jobs_enqueue(wtd_jobs *q, int64_t id);
+/* Takes one of the cases_max places for a parsed case travelling with its queued job, so that
+ * the worker does not parse it again: 1 taken, 0 none free. Given back by
+ * wtd_jobs_enqueue_case() or wtd_jobs_case_release(). */
+int wtd_jobs_case_reserve(wtd_jobs *q);
+void wtd_jobs_case_release(wtd_jobs *q);
+/* wtd_jobs_enqueue() with the job's parsed case c (the pool owns it from here on and frees it
+ * with the engine's case_free) and its case and job hashes (copied), using a place taken
+ * with wtd_jobs_case_reserve(). */
+void wtd_jobs_enqueue_case(wtd_jobs *q, int64_t id, void *c, const char *case_sha256, const char *hash);
 
 /* Accepted jobs found in the store at start. */
 long wtd_jobs_loaded(wtd_jobs *q);
@@ -44,8 +59,9 @@ int wtd_jobs_alive(wtd_jobs *q);
 /* Seconds a client should wait before retrying a submission refused with 429 (>= 1). */
 int wtd_jobs_retry_after(wtd_jobs *q);
 
-/* 1 and the live progress (percent) and stage of job id when a worker is running it. */
-int wtd_jobs_live(wtd_jobs *q, int64_t id, int *progress, char *stage, size_t stagesz);
+/* 1 and the live progress (percent), stage (stage may be NULL) and start time (ms since the
+ * epoch; started_ms may be NULL) of job id when a worker is running it, else 0. */
+int wtd_jobs_live(wtd_jobs *q, int64_t id, int *progress, char *stage, size_t stagesz, int64_t *started_ms);
 
 /* Takes job id out of the queue (returns 1), or raises the cancel flag of the worker running
  * it (returns 2: the solver stops at its next check), or returns 0 when the pool holds it not. */

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "embed.h"
+#include "provenance.h"
 #include "util.h"
 
 enum route {
@@ -134,22 +135,28 @@ static void resp_text(wtd_resp *resp, int status, const char *media, char *text,
     resp->len = len;
 }
 
-/* statusInfo of a job (OGC API - Processes), live progress merged in when it runs. */
-static void status_info(wtd_app *app, wtd_buf *b, const wtd_job *j)
+/* statusInfo of a job (OGC API - Processes), with the live state of a worker running it
+ * merged in when live is nonzero. */
+static void status_info(wtd_app *app, wtd_buf *b, const wtd_job *j, int live)
 {
     char id[24], t[32];
     snprintf(id, sizeof id, "%lld", (long long)j->id);
     int progress = j->progress;
     char stage[64] = "";
-    const char *message = j->message;
-    if (!strcmp(j->status, "running") && app->jobs && wtd_jobs_live(app->jobs, j->id, &progress, stage, sizeof stage))
+    const char *message = j->message, *status = j->status;
+    int64_t started = j->started_ms;
+    /* a worker holding the job: the store says 'running' only once it has run a while */
+    if (live && (!strcmp(status, "running") || !strcmp(status, "accepted")) && app->jobs &&
+        wtd_jobs_live(app->jobs, j->id, &progress, stage, sizeof stage, &started)) {
         message = stage;
+        status = "running";
+    }
     wtd_buf_printf(b, "{\"id\":\"%s\",\"jobID\":\"%s\",\"processID\":\"woundtract\",\"type\":\"process\","
                       "\"status\":\"%s\",\"progress\":%d,\"message\":",
-                   id, id, j->status, progress);
+                   id, id, status, progress);
     json_str(b, message);
     static const char *const tn[] = {"created", "started", "finished", "updated"};
-    const int64_t tv[] = {j->created_ms, j->started_ms, j->finished_ms, j->updated_ms};
+    const int64_t tv[] = {j->created_ms, started, j->finished_ms, j->updated_ms};
     for (int i = 0; i < 4; i++) {
         wtd_rfc3339(tv[i], t);
         if (t[0]) wtd_buf_printf(b, ",\"%s\":\"%s\"", tn[i], t);
@@ -177,7 +184,8 @@ static void status_info(wtd_app *app, wtd_buf *b, const wtd_job *j)
 static void resp_job(wtd_app *app, wtd_resp *resp, int status, const wtd_job *j, int location)
 {
     wtd_buf b = {0};
-    status_info(app, &b, j);
+    /* a 201 describes the job as created: 'accepted', even when a worker has taken it already */
+    status_info(app, &b, j, status != 201);
     wtd_buf_add(&b, "\n", 1);
     resp_take(resp, status, json_media, &b);
     if (location) snprintf(resp->location, sizeof resp->location, "/v1/jobs/%lld", (long long)j->id);
@@ -397,32 +405,36 @@ static int submit(wtd_app *app, wtd_req *req, wtd_resp *resp)
         else wtd_resp_error(resp, 422, wt_status_code(st), err.path, "%s", msg);
         return WTD_DONE;
     }
+    /* the canonical text is both what the hashes are taken of and the resolved case the
+     * store keeps (so the stored case and case_sha256 can be checked against each other) */
     char *canon = eng->canonical(c);
-    req->resolved = eng->resolved(c);
-    eng->case_free(c);
-    if (!canon || !req->resolved) {
-        free(canon);
+    if (!canon) {
+        eng->case_free(c);
         wtd_resp_error(resp, 503, "out-of-memory", NULL, "the server is out of memory");
         resp->retry_after = 5;
         return WTD_DONE;
     }
+    req->resolved = canon;
     const char *ver = eng->version();
     const void *parts[3] = {canon, "", ver};
     size_t lens[3] = {strlen(canon), 1, strlen(ver)};
     wtd_sha256_hex(req->case_sha, 1, parts, lens);
     wtd_sha256_hex(req->hash, 3, parts, lens);
-    free(canon);
     if (req->idem_key) {
         const void *bp[1] = {req->body ? req->body : ""};
         size_t bl[1] = {req->body_len};
         wtd_sha256_hex(req->fp, 1, bp, bl);
     }
     if (!wtd_jobs_reserve(app->jobs)) {
+        eng->case_free(c);
         wtd_resp_error(resp, 429, "queue-full", NULL, "%d jobs are waiting; try again later", wtd_jobs_queued(app->jobs));
         resp->retry_after = wtd_jobs_retry_after(app->jobs);
         return WTD_DONE;
     }
     req->reserved = 1;
+    /* the worker takes the parsed case with the job when there is room for it */
+    if (wtd_jobs_case_reserve(app->jobs)) req->parsed = c;
+    else eng->case_free(c);
     memset(&req->op, 0, sizeof req->op);
     req->op.kind = WTD_OP_SUBMIT;
     req->op.now_ms = wtd_now_ms();
@@ -470,7 +482,7 @@ static int list_one(void *user, const wtd_job *j)
 {
     list_ctx *l = user;
     if (l->n++) wtd_buf_add(l->b, ",", 1);
-    status_info(l->app, l->b, j);
+    status_info(l->app, l->b, j, 1);
     l->last = j->id;
     return 0;
 }
@@ -637,9 +649,8 @@ static void provenance(wtd_app *app, wtd_req *req, wtd_resp *resp)
     int ok;
     get_job(app, req, resp, &j, &ok);
     if (!ok) return;
-    char *text;
-    size_t len;
-    int rc = wtd_store_get_text(app->store, j.id, WTD_TEXT_PROVENANCE, &text, &len);
+    char *job_part, *start_part, *resolved;
+    int rc = wtd_store_get_provenance(app->store, j.id, &job_part, &start_part, &resolved);
     if (rc == WTD_RC_NOTFOUND) {
         wtd_resp_error(resp, 404, "provenance-not-ready", NULL, "job %lld is %s: provenance is written when it finishes",
                        (long long)j.id, j.status);
@@ -649,7 +660,15 @@ static void provenance(wtd_app *app, wtd_req *req, wtd_resp *resp)
         store_failed(resp);
         return;
     }
-    resp_text(resp, 200, json_media, text, len);
+    char *text = wtd_provenance_document(job_part, start_part, resolved);
+    free(job_part);
+    free(start_part);
+    free(resolved);
+    if (!text) {
+        store_failed(resp);
+        return;
+    }
+    resp_text(resp, 200, json_media, text, strlen(text));
 }
 
 static void metrics(wtd_app *app, wtd_resp *resp)
@@ -887,7 +906,12 @@ void wtd_route_committed(wtd_app *app, wtd_req *req)
 {
     if (req->op.kind == WTD_OP_SUBMIT && req->op.rc == WTD_RC_OK && req->reserved) {
         req->reserved = 0;
-        wtd_jobs_enqueue(app->jobs, req->op.job_id);
+        if (req->parsed) {
+            wtd_jobs_enqueue_case(app->jobs, req->op.job_id, req->parsed, req->case_sha, req->hash);
+            req->parsed = NULL;
+        } else {
+            wtd_jobs_enqueue(app->jobs, req->op.job_id);
+        }
     }
 }
 
@@ -901,6 +925,11 @@ void wtd_route_end(wtd_app *app, wtd_req *req)
     if (req->reserved) {
         wtd_jobs_release(app->jobs);
         req->reserved = 0;
+    }
+    if (req->parsed) { /* not handed over: an existing job, or the write failed */
+        app->eng->case_free(req->parsed);
+        wtd_jobs_case_release(app->jobs);
+        req->parsed = NULL;
     }
     free(req->resolved);
     req->resolved = NULL;

@@ -73,7 +73,9 @@ typedef struct wtd_req {
     /* a pending write */
     wtd_op op;
     int reserved;          /* a queue place was taken */
-    char *resolved, case_sha[65], hash[65], fp[65];
+    char *resolved;        /* canonical text of the resolved case (stored with the job) */
+    char case_sha[65], hash[65], fp[65];
+    void *parsed;          /* the parsed case, handed to the worker with the job (owned) */
 } wtd_req;
 
 enum { WTD_DONE = 0, WTD_PENDING = 1 };

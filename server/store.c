@@ -26,8 +26,8 @@ const char *const wtd_status_names[5] = {"accepted", "running", "succeeded", "fa
 
 enum {
     W_KEY_GET, W_KEY_PUT, W_HASH_GET, W_JOB_PUT, W_START, W_FINISH, W_RESULT_PUT, W_PROV_PUT,
-    W_STATUS_GET, W_DISMISS, W_REQUEUE, W_ARTIFACT_PUT, W_PROBE, W_BEGIN, W_COMMIT, W_ROLLBACK,
-    W_COUNT
+    W_STATUS_GET, W_DISMISS, W_REQUEUE, W_ARTIFACT_PUT, W_PROBE, W_SERVER_START, W_BEGIN, W_COMMIT,
+    W_ROLLBACK, W_COUNT
 };
 static const char *const w_sql[W_COUNT] = {
     [W_KEY_GET] = "SELECT fingerprint, job_id FROM idempotency_keys WHERE key = ?1",
@@ -39,11 +39,15 @@ static const char *const w_sql[W_COUNT] = {
                   "created_ms, updated_ms) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?6)",
     [W_START] = "UPDATE jobs SET status = 'running', progress = 0, message = '', started_ms = ?2, "
                 "updated_ms = ?2, attempts = attempts + 1 WHERE id = ?1 AND status = 'accepted'",
+    /* from 'accepted' too: a worker records 'running' only for a job still running after
+     * a short delay (jobs.c); started_ms and attempts then come with the final status */
     [W_FINISH] = "UPDATE jobs SET status = ?2, progress = ?3, message = ?4, finished_ms = ?5, "
-                 "updated_ms = ?5, error_code = ?6, error_path = ?7, error_message = ?8 "
-                 "WHERE id = ?1 AND status = 'running'",
+                 "updated_ms = ?5, error_code = ?6, error_path = ?7, error_message = ?8, "
+                 "started_ms = CASE WHEN status = 'accepted' THEN ?9 ELSE started_ms END, "
+                 "attempts = attempts + (status = 'accepted') "
+                 "WHERE id = ?1 AND status IN ('accepted', 'running')",
     [W_RESULT_PUT] = "INSERT INTO results (job_id, result_json, created_ms) VALUES (?1, ?2, ?3)",
-    [W_PROV_PUT] = "INSERT OR REPLACE INTO provenance (job_id, provenance_json) VALUES (?1, ?2)",
+    [W_PROV_PUT] = "INSERT OR REPLACE INTO provenance (job_id, provenance_json, start_id) VALUES (?1, ?2, ?3)",
     [W_STATUS_GET] = "SELECT status FROM jobs WHERE id = ?1",
     [W_DISMISS] = "UPDATE jobs SET status = 'dismissed', message = 'dismissed by request', "
                   "finished_ms = ?2, updated_ms = ?2 WHERE id = ?1 "
@@ -54,13 +58,14 @@ static const char *const w_sql[W_COUNT] = {
     [W_ARTIFACT_PUT] = "INSERT OR IGNORE INTO artifacts (job_id, name, media_type, body, created_ms) "
                        "VALUES (?1, ?2, ?3, ?4, ?5)",
     [W_PROBE] = "INSERT OR REPLACE INTO meta (key, value) VALUES ('probe', ?1)",
+    [W_SERVER_START] = "INSERT INTO server_starts (started_ms, provenance_json) VALUES (?1, ?2)",
     [W_BEGIN] = "BEGIN IMMEDIATE",
     [W_COMMIT] = "COMMIT",
     [W_ROLLBACK] = "ROLLBACK",
 };
 
 enum { R_JOB, R_CASE, R_RESOLVED, R_RESULT, R_PROV, R_ARTIFACT, R_LIST, R_LIST_STATUS, R_COUNTS,
-       R_ACCEPTED, R_COUNT };
+       R_ACCEPTED, R_PROV_PARTS, R_COUNT };
 #define JOB_COLS "id, status, progress, message, created_ms, started_ms, finished_ms, updated_ms, " \
                  "attempts, error_code, error_path, error_message, case_sha256, hash"
 static const char *const r_sql[R_COUNT] = {
@@ -74,6 +79,9 @@ static const char *const r_sql[R_COUNT] = {
     [R_LIST_STATUS] = "SELECT " JOB_COLS " FROM jobs WHERE status = ?3 AND id > ?1 ORDER BY id LIMIT ?2",
     [R_COUNTS] = "SELECT status, count(*) FROM jobs GROUP BY status",
     [R_ACCEPTED] = "SELECT id FROM jobs WHERE status = 'accepted' ORDER BY id",
+    [R_PROV_PARTS] = "SELECT p.provenance_json, p.start_id, s.provenance_json, j.resolved_json "
+                     "FROM provenance p JOIN jobs j ON j.id = p.job_id "
+                     "LEFT JOIN server_starts s ON s.id = p.start_id WHERE p.job_id = ?1",
 };
 
 typedef struct reader {
@@ -93,6 +101,7 @@ struct wtd_store {
     wtd_op *head, *tail;
     int pending, stopping, writable;
     long commits, ops;
+    int64_t start_id; /* row of server_starts recorded by this process, 0 for none */
     /* reader pool */
     pthread_mutex_t rmu;
     pthread_cond_t rfree;
@@ -439,11 +448,16 @@ static int apply(wtd_store *s, wtd_op *op)
     case WTD_OP_FINISH:
     case WTD_OP_DISMISS:
     case WTD_OP_REQUEUE: {
-        int f = status_of(s, op->job_id, op->prev_status);
-        if (f < 0) return -1;
-        if (f > 0) {
-            op->rc = WTD_RC_NOTFOUND;
-            return 0;
+        /* DISMISS reports the status it found; the others read it only when they change
+         * nothing (below), which keeps a job's writes to its UPDATE and INSERTs */
+        op->prev_status[0] = '\0';
+        if (op->kind == WTD_OP_DISMISS) {
+            int f = status_of(s, op->job_id, op->prev_status);
+            if (f < 0) return -1;
+            if (f > 0) {
+                op->rc = WTD_RC_NOTFOUND;
+                return 0;
+            }
         }
         int which = op->kind == WTD_OP_START    ? W_START
                     : op->kind == WTD_OP_FINISH ? W_FINISH
@@ -459,11 +473,18 @@ static int apply(wtd_store *s, wtd_op *op)
             bind_text(st, 6, op->error_code);
             bind_text(st, 7, op->error_path);
             bind_text(st, 8, op->error_message);
+            sqlite3_bind_int64(st, 9, op->started_ms > 0 ? op->started_ms : op->now_ms);
         } else {
             sqlite3_bind_int64(st, 2, op->now_ms);
         }
         if (run_stmt(st) != SQLITE_DONE) return -1;
         if (sqlite3_changes(s->w) == 0) {
+            if (op->kind != WTD_OP_DISMISS) {
+                int f = status_of(s, op->job_id, op->prev_status);
+                if (f < 0) return -1;
+                op->rc = f > 0 ? WTD_RC_NOTFOUND : WTD_RC_NOOP;
+                return 0;
+            }
             op->rc = WTD_RC_NOOP;
             return 0;
         }
@@ -478,6 +499,8 @@ static int apply(wtd_store *s, wtd_op *op)
             st = s->ws[W_PROV_PUT];
             sqlite3_bind_int64(st, 1, op->job_id);
             bind_text(st, 2, op->provenance_json);
+            if (s->start_id > 0) sqlite3_bind_int64(st, 3, s->start_id);
+            else sqlite3_bind_null(st, 3);
             if (run_stmt(st) != SQLITE_DONE) return -1;
         }
         return 0;
@@ -499,6 +522,14 @@ static int apply(wtd_store *s, wtd_op *op)
         st = s->ws[W_PROBE];
         sqlite3_bind_int64(st, 1, op->now_ms);
         return run_stmt(st) == SQLITE_DONE ? 0 : -1;
+    case WTD_OP_SERVER_START:
+        st = s->ws[W_SERVER_START];
+        sqlite3_bind_int64(st, 1, op->now_ms);
+        bind_text(st, 2, op->provenance_json);
+        if (run_stmt(st) != SQLITE_DONE) return -1;
+        op->job_id = sqlite3_last_insert_rowid(s->w);
+        s->start_id = op->job_id; /* writer thread only: later FINISHes name it */
+        return 0;
     }
     return -1;
 }
@@ -684,6 +715,44 @@ int wtd_store_get_text(wtd_store *s, int64_t id, enum wtd_text what, char **out,
     }
     sqlite3_reset(st);
     reader_put(s, r);
+    return res;
+}
+
+/* Copies column i of st into a malloc'd NUL-terminated string (*out NULL for SQL NULL).
+ * 0, or -1 when out of memory. */
+static int dup_col(sqlite3_stmt *st, int i, char **out)
+{
+    *out = NULL;
+    if (sqlite3_column_type(st, i) == SQLITE_NULL) return 0;
+    const unsigned char *t = sqlite3_column_text(st, i);
+    size_t n = (size_t)sqlite3_column_bytes(st, i);
+    if (!(*out = malloc(n + 1))) return -1;
+    memcpy(*out, t ? (const char *)t : "", n);
+    (*out)[n] = '\0';
+    return 0;
+}
+
+int wtd_store_get_provenance(wtd_store *s, int64_t id, char **job_part, char **start_part, char **resolved)
+{
+    *job_part = *start_part = *resolved = NULL;
+    reader *r = reader_get(s);
+    sqlite3_stmt *st = r->st[R_PROV_PARTS];
+    sqlite3_bind_int64(st, 1, id);
+    int rc = sqlite3_step(st), res;
+    if (rc == SQLITE_ROW) {
+        res = dup_col(st, 0, job_part) || dup_col(st, 2, start_part) || dup_col(st, 3, resolved) ? WTD_RC_ERROR : 0;
+        if (res == 0 && !*job_part) res = WTD_RC_ERROR;
+    } else {
+        res = rc == SQLITE_DONE ? WTD_RC_NOTFOUND : WTD_RC_ERROR;
+    }
+    sqlite3_reset(st);
+    reader_put(s, r);
+    if (res != 0) {
+        free(*job_part);
+        free(*start_part);
+        free(*resolved);
+        *job_part = *start_part = *resolved = NULL;
+    }
     return res;
 }
 

@@ -52,6 +52,8 @@ enum wtd_op_kind {
     WTD_OP_REQUEUE,  /* running -> accepted (shutdown before the job finished) */
     WTD_OP_ARTIFACT, /* cache an export of a result */
     WTD_OP_PROBE,    /* write a heartbeat row (/readyz) */
+    WTD_OP_SERVER_START, /* record this start of wtd (provenance_json: the static provenance);
+                          * job_id out: its row, named by the provenance of every later FINISH */
 };
 
 enum wtd_op_rc {
@@ -78,9 +80,13 @@ struct wtd_op {
     size_t case_len;
     const char *resolved_json, *case_sha256, *hash, *solver_version;
     const char *idem_key, *idem_fp; /* both NULL when the request had no Idempotency-Key */
-    /* FINISH: status is "succeeded", "failed" or "dismissed"; result/provenance may be NULL */
+    /* FINISH: status is "succeeded", "failed" or "dismissed"; result/provenance may be NULL.
+     * It applies to a job that is 'running' or still 'accepted' (a run shorter than the
+     * delay after which a worker records 'running'): then it also sets started_ms (from
+     * started_ms, or now_ms when 0) and counts the attempt. */
     const char *status, *message;
     int progress;
+    int64_t started_ms;
     const char *result_json, *provenance_json;
     const char *error_code, *error_path, *error_message;
     /* ARTIFACT */
@@ -89,7 +95,8 @@ struct wtd_op {
     size_t body_len;
     /* out */
     enum wtd_op_rc rc;
-    char prev_status[12]; /* DISMISS / FINISH / START: the status the job had */
+    char prev_status[12]; /* DISMISS: the status the job had; START / FINISH / REQUEUE: the
+                           * status that kept them from applying (NOOP) */
     /* completion */
     wtd_op_done_fn done;
     void *user;
@@ -124,6 +131,11 @@ int wtd_store_get_job(wtd_store *s, int64_t id, wtd_job *j);
 enum wtd_text { WTD_TEXT_CASE, WTD_TEXT_RESOLVED, WTD_TEXT_RESULT, WTD_TEXT_PROVENANCE };
 /* The stored text (malloc'd, NUL-terminated, *len bytes): 0, WTD_RC_NOTFOUND or WTD_RC_ERROR. */
 int wtd_store_get_text(wtd_store *s, int64_t id, enum wtd_text what, char **out, size_t *len);
+/* The parts of a job's provenance (each malloc'd, NUL-terminated): the job's own document,
+ * the static document of the server start that produced it (NULL for a row written before
+ * schema version 2, which is whole by itself) and the job's resolved case (canonical text).
+ * 0, WTD_RC_NOTFOUND (no provenance yet) or WTD_RC_ERROR. */
+int wtd_store_get_provenance(wtd_store *s, int64_t id, char **job_part, char **start_part, char **resolved);
 /* A cached artifact: 0 with *body (malloc'd) and media type copied into media[64]. */
 int wtd_store_get_artifact(wtd_store *s, int64_t id, const char *name, char **body, size_t *len,
                            char media[64]);

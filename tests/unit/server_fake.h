@@ -41,24 +41,35 @@ static wt_status fake_parse(const char *text, size_t len, void **out, wt_error *
 
 static void fake_free(void *c) { json_decref(c); }
 static char *fake_canonical(const void *c) { return wtd_json_text(c, 1); }
-static char *fake_resolved(const void *c) { return wtd_json_text(c, 1); }
 
-static wt_status fake_run(const void *c, char **result, wt_progress *pg)
+static wt_status fake_run(const void *c, char **result, char **methods, wt_progress *pg)
 {
+    if (methods) *methods = strdup("{\"penetration\":{\"method\":\"fake\"}}");
     json_t *f = json_object_get(c, "fake");
     double ms = json_number_value(json_object_get(f, "ms"));
     int n = json_object_get(f, "n") ? (int)json_integer_value(json_object_get(f, "n")) : 10;
     if (n < 1) n = 1;
     *result = NULL;
     for (int i = 0; i < n; i++) {
-        if (pg->cancel && *pg->cancel) return wt_error_set(&pg->err, WT_ECANCELED, "", "cancelled");
+        if (pg->cancel && *pg->cancel) {
+            if (methods) {
+                free(*methods);
+                *methods = NULL;
+            }
+            return wt_error_set(&pg->err, WT_ECANCELED, "", "cancelled");
+        }
         struct timespec ts = {(time_t)(ms / n / 1000), (long)(fmod(ms / n, 1000.0) * 1e6)};
         nanosleep(&ts, NULL);
         if (pg->report) pg->report(pg->user, 100.0 * (i + 1) / n, "fake");
         pg->ode_steps++;
     }
-    if (json_is_true(json_object_get(f, "fail")))
+    if (json_is_true(json_object_get(f, "fail"))) {
+        if (methods) {
+            free(*methods);
+            *methods = NULL;
+        }
         return wt_error_set(&pg->err, WT_ESOLVER, "/fake/fail", "failed as asked");
+    }
     json_t *r = json_pack("{s:{s:f, s:s}, s:{s:[f,f,f], s:[f,f,f]}}", "penetration", "depth_m", 0.1 + ms * 1e-3,
                           "outcome", "stopped", "tract", "s_m", 0.0, 0.05, 0.1, "r_permanent_m", 0.003, 0.002, 0.001);
     *result = wtd_json_text(r, 0);
@@ -94,8 +105,8 @@ static wt_status fake_export(const char *result_json, size_t len, const char *se
 
 static const wtd_engine fake_engine = {
     .version = fake_version, .git_commit = fake_commit, .build_flags = fake_flags, .parse = fake_parse,
-    .case_free = fake_free, .canonical = fake_canonical, .resolved = fake_resolved, .run = fake_run,
-    .export_section = fake_export, .provenance = NULL,
+    .case_free = fake_free, .canonical = fake_canonical, .run = fake_run,
+    .export_section = fake_export, .used = NULL, .library = NULL,
 };
 
 #endif

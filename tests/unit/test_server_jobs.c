@@ -9,6 +9,7 @@
 
 #include "check.h"
 #include "jobs.h"
+#include "provenance.h"
 #include "server_fake.h"
 #include "store.h"
 #include "util.h"
@@ -95,7 +96,14 @@ int main(void)
     CHECK_STATUS(wtd_store_get_text(st, ids[29], WTD_TEXT_RESULT, &text, &len), 0, "result stored");
     CHECK(text && strstr(text, "\"depth_m\""), "result is the solver's document");
     free(text);
-    CHECK_STATUS(wtd_store_get_text(st, ids[29], WTD_TEXT_PROVENANCE, &text, &len), 0, "provenance stored");
+    char *jp = NULL, *sp = NULL, *rs = NULL;
+    CHECK_STATUS(wtd_store_get_provenance(st, ids[29], &jp, &sp, &rs), 0, "provenance stored");
+    CHECK(jp && strlen(jp) < 1024, "the job's own part is small (%zu bytes)", jp ? strlen(jp) : 0);
+    CHECK(sp != NULL, "and names the server start");
+    text = jp ? wtd_provenance_document(jp, sp, rs) : NULL;
+    free(jp);
+    free(sp);
+    free(rs);
     json_t *prov = text ? json_loads(text, 0, NULL) : NULL;
     CHECK(prov && !strcmp(json_string_value(json_object_get(json_object_get(prov, "solver"), "version")), "fake-1"),
           "provenance names the solver version");
@@ -103,6 +111,11 @@ int main(void)
           "provenance carries the step count");
     CHECK(prov && json_is_string(json_object_get(json_object_get(prov, "libraries"), "sqlite")),
           "provenance carries library versions");
+    CHECK(prov && !strcmp(json_string_value(json_object_get(prov, "host")), "test"), "and the host");
+    CHECK(prov && json_is_object(json_object_get(prov, "resolved_case")), "and the resolved case");
+    CHECK(prov && !strcmp(json_string_value(json_object_get(json_object_get(json_object_get(prov, "methods"),
+                                                                            "penetration"), "method")), "fake"),
+          "and the method that ran");
     json_decref(prov);
     free(text);
 
@@ -131,12 +144,12 @@ int main(void)
     wtd_jobs_enqueue(q, longj);
     int prog;
     double end = wtd_mono_s() + 5;
-    while (!wtd_jobs_live(q, longj, &prog, NULL, 0) && wtd_mono_s() < end) usleep(1000);
+    while (!wtd_jobs_live(q, longj, &prog, NULL, 0, NULL) && wtd_mono_s() < end) usleep(1000);
     usleep(20000);
-    CHECK(wtd_jobs_live(q, longj, &prog, NULL, 0), "long job is running");
+    CHECK(wtd_jobs_live(q, longj, &prog, NULL, 0, NULL), "long job is running");
     t0 = wtd_mono_s();
     CHECK_STATUS(wtd_jobs_cancel(q, longj), 2, "cancel reaches the running job");
-    while (wtd_jobs_live(q, longj, &prog, NULL, 0) && wtd_mono_s() < t0 + 5) usleep(500);
+    while (wtd_jobs_live(q, longj, &prog, NULL, 0, NULL) && wtd_mono_s() < t0 + 5) usleep(500);
     double dt = wtd_mono_s() - t0;
     CHECK(dt < 0.1, "the worker let go of it within 100 ms (%.1f ms)", dt * 1e3);
 

@@ -118,7 +118,7 @@ int main(void)
     wtd_store *s = open_store(&requeued);
     CHECK(s != NULL, "store opens on a new file");
     if (!s) return check_done();
-    CHECK_STATUS(wtd_store_version(s), 1, "schema/store.sql applied as version 1");
+    CHECK_STATUS(wtd_store_version(s), 2, "schema/store.sql and migration 0002 applied: version 2");
     CHECK_STATUS(requeued, 0, "nothing to requeue in a new store");
 
     /* submissions: hash identity and idempotency keys */
@@ -142,7 +142,6 @@ int main(void)
     wtd_job j;
     CHECK_STATUS(wtd_store_get_job(s, 1, &j), 0, "job 1 readable");
     CHECK(!strcmp(j.status, "accepted"), "new job is accepted (got %s)", j.status);
-    CHECK_STATUS(finish(s, 1, "succeeded", "{\"r\":1}"), WTD_RC_NOOP, "an accepted job cannot finish");
     CHECK_STATUS(simple(s, WTD_OP_START, 1, NULL), WTD_RC_OK, "start job 1");
     wtd_store_get_job(s, 1, &j);
     CHECK(!strcmp(j.status, "running") && j.attempts == 1, "job 1 running, attempt 1");
@@ -155,6 +154,55 @@ int main(void)
     free(text);
     CHECK_STATUS(wtd_store_get_text(s, 1, WTD_TEXT_PROVENANCE, &text, &len), 0, "provenance stored");
     free(text);
+    wtd_op late;
+    CHECK_STATUS(simple(s, WTD_OP_START, 1, &late), WTD_RC_NOOP, "a START after the FINISH changes nothing");
+    CHECK(!strcmp(late.prev_status, "succeeded"), "and reports the status it found (%s)", late.prev_status);
+    CHECK_STATUS(simple(s, WTD_OP_START, 98, NULL), WTD_RC_NOTFOUND, "start of an unknown job");
+
+    /* a run shorter than the running delay: accepted -> succeeded in one FINISH */
+    wtd_op q = submit_op("h-quick", NULL, NULL);
+    CHECK_STATUS(wtd_store_exec(s, &q), WTD_RC_OK, "quick job submitted");
+    wtd_op fq;
+    memset(&fq, 0, sizeof fq);
+    fq.kind = WTD_OP_FINISH;
+    fq.job_id = q.job_id;
+    fq.now_ms = wtd_now_ms();
+    fq.started_ms = fq.now_ms - 7;
+    fq.status = "succeeded";
+    fq.progress = 100;
+    fq.result_json = "{\"r\":3}";
+    fq.provenance_json = "{\"p\":3}";
+    CHECK_STATUS(wtd_store_exec(s, &fq), WTD_RC_OK, "an accepted job finishes directly");
+    wtd_store_get_job(s, q.job_id, &j);
+    CHECK(!strcmp(j.status, "succeeded") && j.attempts == 1, "succeeded at attempt 1 (%s, %d)", j.status, j.attempts);
+    CHECK_STATUS(j.started_ms, fq.started_ms, "its start time comes with the FINISH");
+    CHECK_STATUS(finish(s, q.job_id, "succeeded", "{\"r\":4}"), WTD_RC_NOOP, "and only once");
+
+    /* provenance in parts: the server start, the job's part, its resolved case */
+    wtd_op ss;
+    memset(&ss, 0, sizeof ss);
+    ss.kind = WTD_OP_SERVER_START;
+    ss.now_ms = wtd_now_ms();
+    ss.provenance_json = "{\"solver\":{\"version\":\"x\"}}";
+    CHECK_STATUS(wtd_store_exec(s, &ss), WTD_RC_OK, "server start recorded");
+    CHECK(ss.job_id > 0, "with a row id (%lld)", (long long)ss.job_id);
+    wtd_op q2 = submit_op("h-quick2", NULL, NULL);
+    wtd_store_exec(s, &q2);
+    CHECK_STATUS(finish(s, q2.job_id, "succeeded", "{\"r\":5}"), WTD_RC_OK, "a job finished after it");
+    char *jp, *sp, *rs;
+    CHECK_STATUS(wtd_store_get_provenance(s, q2.job_id, &jp, &sp, &rs), 0, "provenance parts read");
+    CHECK(jp && !strcmp(jp, "{\"p\":1}"), "the job's part");
+    CHECK(sp && strstr(sp, "\"version\":\"x\""), "the start's part");
+    CHECK(rs && !strcmp(rs, "{\"fake\":{}}"), "the resolved case");
+    free(jp);
+    free(sp);
+    free(rs);
+    CHECK_STATUS(wtd_store_get_provenance(s, q.job_id, &jp, &sp, &rs), 0, "provenance of a job before the start row");
+    CHECK(jp && !sp, "has no start part");
+    free(jp);
+    free(sp);
+    free(rs);
+    CHECK_STATUS(wtd_store_get_provenance(s, 2, &jp, &sp, &rs), WTD_RC_NOTFOUND, "no provenance for job 2");
     CHECK_STATUS(wtd_store_get_text(s, 2, WTD_TEXT_RESULT, &text, &len), WTD_RC_NOTFOUND, "no result for job 2");
     wtd_op out;
     CHECK_STATUS(simple(s, WTD_OP_DISMISS, 1, &out), WTD_RC_NOOP, "a succeeded job is not dismissed");
@@ -198,28 +246,28 @@ int main(void)
     CHECK(tx1 - tx0 < 1000, "group commit: %ld transactions for 2000 submissions", tx1 - tx0);
     long counts[5];
     CHECK_STATUS(wtd_store_counts(s, counts), 0, "counts");
-    CHECK_STATUS(counts[0], 2001, "accepted: the 2000 and job 3 (h2 submitted anew)");
-    CHECK_STATUS(counts[2], 1, "one succeeded");
+    CHECK_STATUS(counts[0], 2001, "accepted: the 2000 and job 5 (h2 submitted anew)");
+    CHECK_STATUS(counts[2], 3, "three succeeded");
     CHECK_STATUS(counts[4], 1, "one dismissed");
 
     /* pagination */
     int n = 0;
     CHECK_STATUS(wtd_store_list(s, NULL, 0, 10, count_cb, &n), 10, "first page of 10");
     n = 0;
-    CHECK_STATUS(wtd_store_list(s, "succeeded", 0, 10, count_cb, &n), 1, "status filter");
+    CHECK_STATUS(wtd_store_list(s, "succeeded", 0, 10, count_cb, &n), 3, "status filter");
     n = 0;
-    CHECK_STATUS(wtd_store_list(s, NULL, 2000, 1000, count_cb, &n), 3, "after=2000 leaves jobs 2001..2003");
+    CHECK_STATUS(wtd_store_list(s, NULL, 2000, 1000, count_cb, &n), 5, "after=2000 leaves jobs 2001..2005");
 
     /* a crash with jobs running: start two, close without finishing, reopen */
-    simple(s, WTD_OP_START, 3, NULL);
-    simple(s, WTD_OP_START, 4, NULL);
+    simple(s, WTD_OP_START, 5, NULL);
+    simple(s, WTD_OP_START, 6, NULL);
     wtd_store_close(s);
     s = open_store(&requeued);
     CHECK(s != NULL, "store reopens");
     if (!s) return check_done();
     CHECK_STATUS(requeued, 2, "two running jobs put back to accepted");
-    wtd_store_get_job(s, 3, &j);
-    CHECK(!strcmp(j.status, "accepted") && j.started_ms == 0, "job 3 accepted again, start time cleared");
+    wtd_store_get_job(s, 5, &j);
+    CHECK(!strcmp(j.status, "accepted") && j.started_ms == 0, "job 5 accepted again, start time cleared");
     wtd_store_get_job(s, 1, &j);
     CHECK(!strcmp(j.status, "succeeded"), "succeeded job untouched by the restart");
     wtd_store_close(s);
