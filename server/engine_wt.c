@@ -7,6 +7,7 @@
 #include "calib.h"
 #include "csv.h"
 #include "engine.h"
+#include "jsonout.h"
 #include "material.h"
 #include "parse.h"
 #include "report.h"
@@ -23,7 +24,12 @@ static wt_status e_parse(const char *text, size_t len, void **out, wt_error *err
 }
 
 static void e_case_free(void *c) { wt_case_free(c); }
-static char *e_canonical(const void *c) { return wt_case_canonical(c); }
+/* wt_case_canonical()'s text (sorted keys, ASCII, 15 digits), written by jsonout.c at a
+ * third of the cost; tests/unit/test_server_json.c checks that the two agree. */
+static char *e_canonical(const void *c)
+{
+    return wtd_json_dump(wt_case_resolved(c), WTD_JSON_SORT | WTD_JSON_ASCII, 15);
+}
 
 /* {"penetration": {"method": "closed_form", "model": "1dof"}, "waves": {"model": ...}, ...}:
  * the "method" and "model" members of every section of the result that has them. */
@@ -40,7 +46,7 @@ static char *methods_of(json_t *result)
         if (json_is_string(model)) json_object_set(o, "model", model);
         json_object_set_new(m, k, o);
     }
-    char *text = json_dumps(m, JSON_COMPACT | JSON_SORT_KEYS);
+    char *text = wtd_json_dump(m, WTD_JSON_SORT, 17);
     json_decref(m);
     return text;
 }

@@ -26,6 +26,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "jsonout.h"
 #include "provenance.h"
 #include "util.h"
 
@@ -228,7 +229,7 @@ static void run_one(slot *s, qitem it)
     if (st == WT_OK) {
         if (eng->used) {
             json_t *used = eng->used(c);
-            if (used) used_text = json_dumps(used, JSON_COMPACT);
+            if (used) used_text = wtd_json_dump(used, 0, 17);
             json_decref(used);
         }
         st = eng->run(c, &result, &methods, &pg);

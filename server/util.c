@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/prctl.h>
+
+#include "jsonout.h"
 #include <time.h>
 
 int64_t wtd_now_ms(void)
@@ -59,11 +61,24 @@ void wtd_rfc3339(int64_t ms, char out[32])
         out[0] = '\0';
         return;
     }
-    time_t s = (time_t)(ms / 1000);
-    struct tm tm;
-    gmtime_r(&s, &tm);
-    size_t n = strftime(out, 32, "%Y-%m-%dT%H:%M:%S", &tm);
-    snprintf(out + n, 32 - n, ".%03dZ", (int)(ms % 1000));
+    /* the civil date of the UTC day by counting years and months from 1970: gmtime_r takes
+     * the time zone lock of glibc, and every status answer formats up to four times */
+    static const int mdays[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+    int64_t secs = ms / 1000, days = secs / 86400;
+    int sod = (int)(secs % 86400);
+    int y = 1970;
+    for (;;) {
+        int leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+        if (days < 365 + leap) break;
+        days -= 365 + leap;
+        y++;
+    }
+    int leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0, mo = 0;
+    while (days >= mdays[mo] + (mo == 1 && leap)) days -= mdays[mo] + (mo == 1 && leap), mo++;
+    char t[64];
+    snprintf(t, sizeof t, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", y % 10000, mo + 1, (int)days + 1, sod / 3600,
+             sod / 60 % 60, sod % 60, (int)(ms % 1000));
+    memcpy(out, t, 25); /* 24 characters and the NUL */
 }
 
 int wtd_buf_add(wtd_buf *b, const void *p, size_t n)
@@ -110,9 +125,7 @@ void wtd_buf_free(wtd_buf *b)
 
 char *wtd_json_text(const json_t *v, int sort)
 {
-    size_t flags = JSON_COMPACT | JSON_REAL_PRECISION(17) | JSON_ENCODE_ANY;
-    if (sort) flags |= JSON_SORT_KEYS;
-    return json_dumps(v, flags);
+    return wtd_json_dump(v, sort ? WTD_JSON_SORT : 0, 17); /* json_dumps()'s text, faster */
 }
 
 int64_t wtd_parse_id(const char *s, size_t len)
