@@ -701,6 +701,16 @@ static void metrics(wtd_app *app, wtd_resp *resp)
                        "# TYPE wtd_store_transactions_total counter\nwtd_store_transactions_total %ld\n"
                        "# HELP wtd_store_writes_total Write operations carried by those transactions.\n"
                        "# TYPE wtd_store_writes_total counter\nwtd_store_writes_total %ld\n", tx, ops);
+    double apply_s, commit_s;
+    long ckpts;
+    wtd_store_timing(app->store, &apply_s, &commit_s, &ckpts);
+    wtd_buf_printf(&b, "# HELP wtd_store_apply_seconds_total Writer time in the statements of the write transactions.\n"
+                       "# TYPE wtd_store_apply_seconds_total counter\nwtd_store_apply_seconds_total %.6f\n"
+                       "# HELP wtd_store_commit_seconds_total Writer time in COMMIT, with its fsync.\n"
+                       "# TYPE wtd_store_commit_seconds_total counter\nwtd_store_commit_seconds_total %.6f\n"
+                       "# HELP wtd_store_checkpoints_total WAL checkpoints run (on their own thread).\n"
+                       "# TYPE wtd_store_checkpoints_total counter\nwtd_store_checkpoints_total %ld\n",
+                   apply_s, commit_s, ckpts);
     wtd_metrics_render(app->metrics, &b);
     resp_take(resp, 200, "text/plain; version=0.0.4; charset=utf-8", &b);
 }

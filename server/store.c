@@ -7,6 +7,12 @@
  * BEGIN IMMEDIATE ... COMMIT, and completes them together. A submission is acknowledged
  * (201) only from its completion callback, that is after its row is durable. A job's result
  * and provenance are inserted by the same statement group that sets it to 'succeeded'.
+ *
+ * Checkpoints (copying the WAL back into the database, two more fsyncs with
+ * synchronous=FULL) run on a thread of their own with its own connection, so that the
+ * writer's group-commit cycle is the commit and its one fsync only: the writer's WAL hook
+ * wakes the checkpointer once the WAL holds CKPT_FRAMES frames, and a PASSIVE checkpoint
+ * never blocks the writer or the readers.
  * No seed equations: this is the service's storage.
  */
 #include "store.h"
@@ -25,18 +31,24 @@ const char *const wtd_status_names[5] = {"accepted", "running", "succeeded", "fa
 /* ---- statements ---- */
 
 enum {
-    W_KEY_GET, W_KEY_PUT, W_HASH_GET, W_JOB_PUT, W_START, W_FINISH, W_RESULT_PUT, W_PROV_PUT,
-    W_STATUS_GET, W_DISMISS, W_REQUEUE, W_ARTIFACT_PUT, W_PROBE, W_SERVER_START, W_BEGIN, W_COMMIT,
-    W_ROLLBACK, W_COUNT
+    W_KEY_GET, W_KEY_PUT, W_HASH_GET, W_JOB_PUT, W_CASE_PUT, W_HASH_PUT, W_HASH_DEL, W_START,
+    W_FINISH, W_RESULT_PUT, W_PROV_PUT, W_STATUS_GET, W_DISMISS, W_REQUEUE, W_ARTIFACT_PUT, W_PROBE,
+    W_SERVER_START, W_BEGIN, W_COMMIT, W_ROLLBACK, W_COUNT
 };
 static const char *const w_sql[W_COUNT] = {
     [W_KEY_GET] = "SELECT fingerprint, job_id FROM idempotency_keys WHERE key = ?1",
     [W_KEY_PUT] = "INSERT INTO idempotency_keys (key, fingerprint, job_id, created_ms) "
                   "VALUES (?1, ?2, ?3, ?4)",
-    [W_HASH_GET] = "SELECT id FROM jobs WHERE hash = ?1 "
-                   "AND status IN ('accepted', 'running', 'succeeded')",
-    [W_JOB_PUT] = "INSERT INTO jobs (case_json, resolved_json, case_sha256, hash, solver_version, "
-                  "created_ms, updated_ms) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?6)",
+    /* the live job of a hash: job_hashes holds live jobs only; the key may collide */
+    [W_HASH_GET] = "SELECT j.id FROM job_hashes h JOIN jobs j ON j.id = h.job_id WHERE h.k = ?1 "
+                   "AND j.hash = ?2 AND j.status IN ('accepted', 'running', 'succeeded')",
+    [W_JOB_PUT] = "INSERT INTO jobs (case_sha256, hash, solver_version, created_ms, updated_ms) "
+                  "VALUES (?1, ?2, ?3, ?4, ?4)",
+    [W_CASE_PUT] = "INSERT INTO job_cases (job_id, case_json, resolved_json) VALUES (?1, ?2, ?3)",
+    [W_HASH_PUT] = "INSERT INTO job_hashes (k, job_id) VALUES (?1, ?2)",
+    /* a job that failed or was dismissed names its case no more */
+    [W_HASH_DEL] = "DELETE FROM job_hashes WHERE job_id = ?1 "
+                   "AND k = wtd_hash_key((SELECT hash FROM jobs WHERE id = ?1))",
     [W_START] = "UPDATE jobs SET status = 'running', progress = 0, message = '', started_ms = ?2, "
                 "updated_ms = ?2, attempts = attempts + 1 WHERE id = ?1 AND status = 'accepted'",
     /* from 'accepted' too: a worker records 'running' only for a job still running after
@@ -70,8 +82,8 @@ enum { R_JOB, R_CASE, R_RESOLVED, R_RESULT, R_PROV, R_ARTIFACT, R_LIST, R_LIST_S
                  "attempts, error_code, error_path, error_message, case_sha256, hash"
 static const char *const r_sql[R_COUNT] = {
     [R_JOB] = "SELECT " JOB_COLS " FROM jobs WHERE id = ?1",
-    [R_CASE] = "SELECT case_json FROM jobs WHERE id = ?1",
-    [R_RESOLVED] = "SELECT resolved_json FROM jobs WHERE id = ?1",
+    [R_CASE] = "SELECT case_json FROM job_cases WHERE job_id = ?1",
+    [R_RESOLVED] = "SELECT resolved_json FROM job_cases WHERE job_id = ?1",
     [R_RESULT] = "SELECT result_json FROM results WHERE job_id = ?1",
     [R_PROV] = "SELECT provenance_json FROM provenance WHERE job_id = ?1",
     [R_ARTIFACT] = "SELECT media_type, body FROM artifacts WHERE job_id = ?1 AND name = ?2",
@@ -79,8 +91,8 @@ static const char *const r_sql[R_COUNT] = {
     [R_LIST_STATUS] = "SELECT " JOB_COLS " FROM jobs WHERE status = ?3 AND id > ?1 ORDER BY id LIMIT ?2",
     [R_COUNTS] = "SELECT status, count(*) FROM jobs GROUP BY status",
     [R_ACCEPTED] = "SELECT id FROM jobs WHERE status = 'accepted' ORDER BY id",
-    [R_PROV_PARTS] = "SELECT p.provenance_json, p.start_id, s.provenance_json, j.resolved_json "
-                     "FROM provenance p JOIN jobs j ON j.id = p.job_id "
+    [R_PROV_PARTS] = "SELECT p.provenance_json, p.start_id, s.provenance_json, c.resolved_json "
+                     "FROM provenance p LEFT JOIN job_cases c ON c.job_id = p.job_id "
                      "LEFT JOIN server_starts s ON s.id = p.start_id WHERE p.job_id = ?1",
 };
 
@@ -90,9 +102,22 @@ typedef struct reader {
     struct reader *next;
 } reader;
 
+/* WAL frames (pages) written that start a checkpoint; WAL size at which the writer itself
+ * finishes the copy between two transactions, so that the next one starts the WAL anew (a
+ * checkpoint running beside a stream of transactions never catches up by itself) */
+enum { CKPT_FRAMES = 1000, RESTART_FRAMES = 32000 };
+
 struct wtd_store {
     wtd_store_config cfg;
     sqlite3 *w;
+    sqlite3 *ck;       /* the checkpointer's connection */
+    pthread_t ckpt;
+    int ckpt_started, ckpt_wanted;
+    int ckpt_mark;     /* WAL size at the last wake-up (writer thread only) */
+    int wal_frames;    /* WAL size after the last commit (writer thread only) */
+    int ckpt_running;  /* the checkpointer is copying (guarded by mu) */
+    pthread_cond_t ckpt_cv;
+    long checkpoints;
     sqlite3_stmt *ws[W_COUNT];
     int version;
     pthread_t writer;
@@ -101,6 +126,7 @@ struct wtd_store {
     wtd_op *head, *tail;
     int pending, stopping, writable;
     long commits, ops;
+    double apply_s, commit_s; /* writer time in the statements and in COMMIT (with its fsync) */
     int64_t start_id; /* row of server_starts recorded by this process, 0 for none */
     /* reader pool */
     pthread_mutex_t rmu;
@@ -195,6 +221,72 @@ static int migrate(sqlite3 *db, int *version, char *err, size_t errsz)
 
 static void *writer_main(void *arg);
 
+/* 64-bit FNV-1a of a text: the key of job_hashes (schema/migrations/0002_compact_writes.sql). */
+static sqlite3_int64 hash_key(const char *t, size_t n)
+{
+    uint64_t h = 14695981039346656037u;
+    for (size_t i = 0; i < n; i++) h = (h ^ (unsigned char)t[i]) * 1099511628211u;
+    return (sqlite3_int64)h;
+}
+
+/* SQL function wtd_hash_key(text) for the migration and the statements above. */
+static void sql_hash_key(sqlite3_context *ctx, int argc, sqlite3_value **argv)
+{
+    const unsigned char *t = sqlite3_value_text(argv[0]);
+    if (!t) {
+        sqlite3_result_null(ctx);
+        return;
+    }
+    sqlite3_result_int64(ctx, hash_key((const char *)t, (size_t)sqlite3_value_bytes(argv[0])));
+}
+
+/* The writer's WAL hook (writer thread, after each commit; frames is the size of the WAL):
+ * wakes the checkpointer each time CKPT_FRAMES more frames were written since it last did
+ * (the WAL starts again from its beginning once a checkpoint has copied all of it). */
+static int wal_hook(void *arg, sqlite3 *db, const char *name, int frames)
+{
+    wtd_store *s = arg;
+    s->wal_frames = frames;
+    if (frames < s->ckpt_mark) s->ckpt_mark = 0; /* the WAL was restarted */
+    if (frames - s->ckpt_mark >= CKPT_FRAMES) {
+        s->ckpt_mark = frames;
+        pthread_mutex_lock(&s->mu);
+        s->ckpt_wanted = 1;
+        pthread_cond_signal(&s->ckpt_cv);
+        pthread_mutex_unlock(&s->mu);
+    }
+    return SQLITE_OK;
+}
+
+/* PASSIVE checkpoints when the writer asks for one (and once a second), until stop. */
+static void *ckpt_main(void *arg)
+{
+    wtd_store *s = arg;
+    wtd_thread_name("wtd-checkpoint");
+    pthread_mutex_lock(&s->mu);
+    while (!s->stopping) {
+        if (!s->ckpt_wanted) {
+            struct timespec ts;
+            clock_gettime(CLOCK_REALTIME, &ts);
+            ts.tv_sec += 1;
+            pthread_cond_timedwait(&s->ckpt_cv, &s->mu, &ts);
+            if (s->stopping) break;
+        }
+        s->ckpt_wanted = 0;
+        s->ckpt_running = 1;
+        pthread_mutex_unlock(&s->mu);
+        int log = 0, done = 0;
+        int rc = sqlite3_wal_checkpoint_v2(s->ck, NULL, SQLITE_CHECKPOINT_PASSIVE, &log, &done);
+        if (rc != SQLITE_OK && rc != SQLITE_BUSY)
+            fprintf(stderr, "wtd: store: checkpoint failed: %s\n", sqlite3_errmsg(s->ck));
+        pthread_mutex_lock(&s->mu);
+        s->ckpt_running = 0;
+        s->checkpoints++;
+    }
+    pthread_mutex_unlock(&s->mu);
+    return NULL;
+}
+
 static void reader_free(reader *r)
 {
     if (!r) return;
@@ -243,6 +335,7 @@ int wtd_store_open(const wtd_store_config *cfg, wtd_store **out, int *requeued, 
     pthread_cond_init(&s->have_work, NULL);
     pthread_cond_init(&s->room, NULL);
     pthread_cond_init(&s->done_cv, NULL);
+    pthread_cond_init(&s->ckpt_cv, NULL);
     pthread_mutex_init(&s->rmu, NULL);
     pthread_cond_init(&s->rfree, NULL);
 
@@ -253,10 +346,15 @@ int wtd_store_open(const wtd_store_config *cfg, wtd_store **out, int *requeued, 
     }
     sqlite3_busy_timeout(s->w, 5000);
     sqlite3_extended_result_codes(s->w, 1);
+    if (sqlite3_create_function(s->w, "wtd_hash_key", 1, SQLITE_UTF8 | SQLITE_DETERMINISTIC, NULL, sql_hash_key,
+                                NULL, NULL) != SQLITE_OK) {
+        fail(err, errsz, s->w, "wtd_hash_key");
+        goto bad;
+    }
     char pragmas[256];
     snprintf(pragmas, sizeof pragmas,
              "PRAGMA journal_mode = WAL; PRAGMA synchronous = %s; PRAGMA foreign_keys = ON; "
-             "PRAGMA cache_size = -4096; PRAGMA wal_autocheckpoint = 1000;",
+             "PRAGMA cache_size = -4096; PRAGMA journal_size_limit = 67108864;",
              cfg->sync_full ? "FULL" : "NORMAL");
     if (exec_sql(s->w, pragmas, err, errsz, "pragmas")) goto bad;
     if (migrate(s->w, &s->version, err, errsz)) goto bad;
@@ -277,6 +375,15 @@ int wtd_store_open(const wtd_store_config *cfg, wtd_store **out, int *requeued, 
             goto bad;
         }
     }
+    /* from here on the checkpointer does the checkpoints (the hook replaces autocheckpoint) */
+    if (sqlite3_open_v2(cfg->path, &s->ck, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX, NULL) != SQLITE_OK) {
+        fail(err, errsz, s->ck, "open the checkpointer's connection");
+        goto bad;
+    }
+    snprintf(pragmas, sizeof pragmas, "PRAGMA synchronous = %s; PRAGMA cache_size = -512;",
+             cfg->sync_full ? "FULL" : "NORMAL");
+    if (exec_sql(s->ck, pragmas, err, errsz, "checkpointer pragmas")) goto bad;
+    sqlite3_wal_hook(s->w, wal_hook, s);
     for (int i = 0; i < s->cfg.readers; i++) {
         reader *r = reader_open(cfg->path, err, errsz);
         if (!r) goto bad;
@@ -284,6 +391,11 @@ int wtd_store_open(const wtd_store_config *cfg, wtd_store **out, int *requeued, 
         s->free_readers = r;
         s->nreaders++;
     }
+    if (pthread_create(&s->ckpt, NULL, ckpt_main, s) != 0) {
+        snprintf(err, errsz, "cannot start the checkpointer thread");
+        goto bad;
+    }
+    s->ckpt_started = 1;
     if (pthread_create(&s->writer, NULL, writer_main, s) != 0) {
         snprintf(err, errsz, "cannot start the writer thread");
         goto bad;
@@ -291,6 +403,14 @@ int wtd_store_open(const wtd_store_config *cfg, wtd_store **out, int *requeued, 
     *out = s;
     return 0;
 bad:
+    if (s->ckpt_started) {
+        pthread_mutex_lock(&s->mu);
+        s->stopping = 1;
+        pthread_cond_broadcast(&s->ckpt_cv);
+        pthread_mutex_unlock(&s->mu);
+        pthread_join(s->ckpt, NULL);
+    }
+    sqlite3_close(s->ck);
     while (s->free_readers) {
         reader *r = s->free_readers;
         s->free_readers = r->next;
@@ -310,6 +430,11 @@ void wtd_store_close(wtd_store *s)
     pthread_cond_broadcast(&s->have_work);
     pthread_mutex_unlock(&s->mu);
     pthread_join(s->writer, NULL);
+    pthread_mutex_lock(&s->mu);
+    pthread_cond_broadcast(&s->ckpt_cv);
+    pthread_mutex_unlock(&s->mu);
+    pthread_join(s->ckpt, NULL);
+    sqlite3_close(s->ck);
     while (s->free_readers) {
         reader *r = s->free_readers;
         s->free_readers = r->next;
@@ -321,6 +446,7 @@ void wtd_store_close(wtd_store *s)
     pthread_cond_destroy(&s->have_work);
     pthread_cond_destroy(&s->room);
     pthread_cond_destroy(&s->done_cv);
+    pthread_cond_destroy(&s->ckpt_cv);
     pthread_mutex_destroy(&s->rmu);
     pthread_cond_destroy(&s->rfree);
     free(s);
@@ -341,6 +467,15 @@ void wtd_store_stats(wtd_store *s, long *transactions, long *ops)
     pthread_mutex_lock(&s->mu);
     *transactions = s->commits;
     *ops = s->ops;
+    pthread_mutex_unlock(&s->mu);
+}
+
+void wtd_store_timing(wtd_store *s, double *apply_s, double *commit_s, long *checkpoints)
+{
+    pthread_mutex_lock(&s->mu);
+    *apply_s = s->apply_s;
+    *commit_s = s->commit_s;
+    *checkpoints = s->checkpoints;
     pthread_mutex_unlock(&s->mu);
 }
 
@@ -415,7 +550,9 @@ static int apply(wtd_store *s, wtd_op *op)
             if (op->rc != WTD_RC_OK) return 0;
         }
         st = s->ws[W_HASH_GET];
-        bind_text(st, 1, op->hash);
+        sqlite3_int64 k = hash_key(op->hash, strlen(op->hash));
+        sqlite3_bind_int64(st, 1, k);
+        bind_text(st, 2, op->hash);
         rc = sqlite3_step(st);
         if (rc == SQLITE_ROW) {
             op->job_id = sqlite3_column_int64(st, 0);
@@ -426,14 +563,21 @@ static int apply(wtd_store *s, wtd_op *op)
         if (!ok_rc(rc)) return -1;
         if (op->rc == WTD_RC_OK) {
             st = s->ws[W_JOB_PUT];
-            sqlite3_bind_text(st, 1, op->case_json, (int)op->case_len, SQLITE_STATIC);
-            bind_text(st, 2, op->resolved_json);
-            bind_text(st, 3, op->case_sha256);
-            bind_text(st, 4, op->hash);
-            bind_text(st, 5, op->solver_version);
-            sqlite3_bind_int64(st, 6, op->now_ms);
+            bind_text(st, 1, op->case_sha256);
+            bind_text(st, 2, op->hash);
+            bind_text(st, 3, op->solver_version);
+            sqlite3_bind_int64(st, 4, op->now_ms);
             if (run_stmt(st) != SQLITE_DONE) return -1;
             op->job_id = sqlite3_last_insert_rowid(s->w);
+            st = s->ws[W_CASE_PUT];
+            sqlite3_bind_int64(st, 1, op->job_id);
+            sqlite3_bind_text(st, 2, op->case_json, (int)op->case_len, SQLITE_STATIC);
+            bind_text(st, 3, op->resolved_json);
+            if (run_stmt(st) != SQLITE_DONE) return -1;
+            st = s->ws[W_HASH_PUT];
+            sqlite3_bind_int64(st, 1, k);
+            sqlite3_bind_int64(st, 2, op->job_id);
+            if (run_stmt(st) != SQLITE_DONE) return -1;
         }
         if (op->idem_key) {
             st = s->ws[W_KEY_PUT];
@@ -493,6 +637,12 @@ static int apply(wtd_store *s, wtd_op *op)
             sqlite3_bind_int64(st, 1, op->job_id);
             bind_text(st, 2, op->result_json);
             sqlite3_bind_int64(st, 3, op->now_ms);
+            if (run_stmt(st) != SQLITE_DONE) return -1;
+        }
+        if (op->kind == WTD_OP_DISMISS ||
+            (op->kind == WTD_OP_FINISH && op->status && strcmp(op->status, "succeeded") != 0)) {
+            st = s->ws[W_HASH_DEL];
+            sqlite3_bind_int64(st, 1, op->job_id);
             if (run_stmt(st) != SQLITE_DONE) return -1;
         }
         if (op->kind == WTD_OP_FINISH && op->provenance_json) {
@@ -576,13 +726,29 @@ static void *writer_main(void *arg)
         last->next = NULL;
         pthread_mutex_unlock(&s->mu);
 
+        double t0 = wtd_mono_s();
         int failed = run_stmt(s->ws[W_BEGIN]) != SQLITE_DONE;
         for (wtd_op *op = batch; op && !failed; op = op->next)
             if (apply(s, op) != 0) failed = 1;
+        double t1 = wtd_mono_s();
         if (!failed && run_stmt(s->ws[W_COMMIT]) != SQLITE_DONE) failed = 1;
+        double t2 = wtd_mono_s();
+        pthread_mutex_lock(&s->mu);
+        s->apply_s += t1 - t0;
+        s->commit_s += t2 - t1;
+        pthread_mutex_unlock(&s->mu);
         if (failed && !sqlite3_get_autocommit(s->w)) run_stmt(s->ws[W_ROLLBACK]);
         if (failed) fprintf(stderr, "wtd: store: transaction failed: %s\n", sqlite3_errmsg(s->w));
         complete_all(s, batch, failed);
+        if (s->wal_frames >= RESTART_FRAMES) {
+            pthread_mutex_lock(&s->mu);
+            int busy = s->ckpt_running;
+            pthread_mutex_unlock(&s->mu);
+            if (!busy) { /* copies what the checkpointer has not: the frames of the last few commits */
+                sqlite3_wal_checkpoint_v2(s->w, NULL, SQLITE_CHECKPOINT_PASSIVE, NULL, NULL);
+                s->wal_frames = 0;
+            }
+        }
     }
     return NULL;
 }

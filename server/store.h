@@ -109,6 +109,9 @@ struct wtd_op {
 void wtd_store_post(wtd_store *s, wtd_op *op);
 /* Queues op and waits until its transaction is over; returns op->rc. op->done is unused. */
 enum wtd_op_rc wtd_store_exec(wtd_store *s, wtd_op *op);
+/* Seconds the writer spent applying operations and committing (with the fsync) since open,
+ * and the checkpoints run. */
+void wtd_store_timing(wtd_store *s, double *apply_s, double *commit_s, long *checkpoints);
 /* Write operations queued and not yet committed. */
 int wtd_store_pending(wtd_store *s);
 

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "check.h"
+#include "embed.h"
 #include "store.h"
 #include "util.h"
 
@@ -279,6 +280,56 @@ int main(void)
     sqlite3_close(db);
     s = open_store(NULL);
     CHECK(s == NULL, "schema version 99 refused");
+    wtd_store_close(s);
+
+    /* a store of schema version 1 with jobs in it migrates to version 2 */
+    snprintf(path, sizeof path, "%s/v1.db", dir);
+    sqlite3_open(path, &db);
+    const wtd_embedded *v1 = wtd_embedded_find("schema/store.sql");
+    int ok1 = v1 && sqlite3_exec(db, v1->data, NULL, NULL, NULL) == SQLITE_OK &&
+              sqlite3_exec(db,
+                           "PRAGMA user_version = 1;"
+                           "INSERT INTO jobs (id, status, case_json, resolved_json, case_sha256, hash, solver_version,"
+                           " created_ms, updated_ms) VALUES"
+                           " (1, 'accepted', '{\"c\":1}', '{\"r\":1}', 's1', 'H1', 'v', 1, 1),"
+                           " (2, 'succeeded', '{\"c\":2}', '{\"r\":2}', 's2', 'H2', 'v', 1, 1),"
+                           " (3, 'failed', '{\"c\":3}', '{\"r\":3}', 's3', 'H3', 'v', 1, 1);"
+                           "INSERT INTO results VALUES (2, '{\"depth_m\":0.1}', 2);"
+                           "INSERT INTO provenance VALUES (2, '{\"whole\":true}');",
+                           NULL, NULL, NULL) == SQLITE_OK;
+    sqlite3_close(db);
+    CHECK(ok1, "a version 1 store with three jobs");
+    s = open_store(NULL);
+    CHECK(s != NULL, "opens");
+    if (!s) return check_done();
+    CHECK_STATUS(wtd_store_version(s), 2, "migrated to version 2");
+    CHECK_STATUS(wtd_store_get_text(s, 1, WTD_TEXT_CASE, &text, &len), 0, "the case of job 1 moved");
+    CHECK(text && !strcmp(text, "{\"c\":1}"), "unchanged (%s)", text ? text : "");
+    free(text);
+    CHECK_STATUS(wtd_store_get_text(s, 3, WTD_TEXT_RESOLVED, &text, &len), 0, "the resolved case of job 3 moved");
+    free(text);
+    wtd_op m1 = submit_op("H1", NULL, NULL), m2 = submit_op("H2", NULL, NULL), m3 = submit_op("H3", NULL, NULL);
+    CHECK_STATUS(wtd_store_exec(s, &m1), WTD_RC_EXISTING, "the accepted job's hash is still live");
+    CHECK_STATUS(m1.job_id, 1, "and names job 1");
+    CHECK_STATUS(wtd_store_exec(s, &m2), WTD_RC_EXISTING, "the succeeded job's hash is still live");
+    CHECK_STATUS(wtd_store_exec(s, &m3), WTD_RC_OK, "the failed job's case can be submitted anew");
+    CHECK_STATUS(wtd_store_get_provenance(s, 2, &jp, &sp, &rs), 0, "the old provenance row reads");
+    CHECK(jp && !strcmp(jp, "{\"whole\":true}") && !sp, "as the whole document it was");
+    free(jp);
+    free(sp);
+    free(rs);
+    /* a failed job leaves the index too */
+    wtd_op fl;
+    memset(&fl, 0, sizeof fl);
+    fl.kind = WTD_OP_FINISH;
+    fl.job_id = m3.job_id;
+    fl.now_ms = wtd_now_ms();
+    fl.status = "failed";
+    fl.error_code = "solver";
+    CHECK_STATUS(wtd_store_exec(s, &fl), WTD_RC_OK, "the new job fails");
+    wtd_op m4 = submit_op("H3", NULL, NULL);
+    CHECK_STATUS(wtd_store_exec(s, &m4), WTD_RC_OK, "and its case can be submitted once more");
+    CHECK(m4.job_id != m3.job_id, "as a new job");
     wtd_store_close(s);
 
     char cmd[200];
