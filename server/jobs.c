@@ -350,7 +350,7 @@ static void *worker_main(void *arg)
         pthread_mutex_lock(&q->mu);
         s->job_id = 0;
         q->running--;
-        pthread_cond_broadcast(&q->tick);
+        if (q->stopping) pthread_cond_broadcast(&q->tick); /* wtd_jobs_stop() waits for this */
         pthread_mutex_unlock(&q->mu);
     }
 }
