@@ -130,7 +130,8 @@ int main(void)
     /* strings and objects */
     json_t *doc = json_object();
     json_object_set_new(doc, "zeta", json_string("quote \" backslash \\ slash / tab \t nl \n cr \r bs \b ff \f"));
-    json_object_set_new(doc, "alpha", json_stringn("ctl \x01\x1f del \x7f nul \0 end", 25));
+    static const char ctl[] = "ctl \x01\x1f del \x7f nul \0 end";
+    json_object_set_new(doc, "alpha", json_stringn(ctl, sizeof ctl - 1)); /* the NUL inside included */
     json_object_set_new(doc, "utf8", json_string("\xc3\xa9 \xe2\x80\x94 \xf0\x9f\x98\x80 \xef\xbf\xbd"));
     json_object_set_new(doc, "\xc3\xa9t\xc3\xa9", json_integer(-9223372036854775807LL));
     json_object_set_new(doc, "a", json_pack("[i, f, b, n, {}, [], s]", 42, 0.1, 1, "x"));
