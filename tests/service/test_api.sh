@@ -73,6 +73,23 @@ for k in solver.version solver.git_commit solver.build_flags libraries.gsl libra
 done
 check "provenance case_sha256 is 64 hex digits" jq -e '.case_sha256 | test("^[0-9a-f]{64}$")' "$T/body"
 check "resolved case is SI (velocity a number)" jq -e '.resolved_case.impact.velocity | type == "number"' "$T/body"
+# the methods and models that ran, from the result and from the resolved case
+check "provenance: the 1-D job ran the closed form (methods.penetration)" \
+    jq -e '.methods.penetration == {"method": "closed_form", "model": "1dof"}' "$T/body"
+check "provenance: model.method and area_law as resolved" \
+    jq -e '.tolerances.model.method == "closed_form" and (.tolerances.model.area_law | type) == "string" and .tolerances.model == .resolved_case.model' "$T/body"
+check "provenance: the library entries used (steel, gelatin-20 with their properties)" \
+    jq -e '.used.materials.steel.properties != null and .used.materials["gelatin-20"].properties != null' "$T/body"
+code=$(http POST /v1/jobs --data-binary @clients/examples/sphere-surface-6dof.json)
+id6=$(jq -r .id "$T/body")
+is "$(wait_job "$id6")" succeeded "a 6-DOF surface job succeeds"
+code=$(http GET "/v1/jobs/$id6/provenance")
+check "provenance of the 6-DOF job: methods.penetration is surface, 6dof" \
+    jq -e '.methods.penetration == {"method": "surface", "model": "6dof"}' "$T/body"
+check "provenance of the 6-DOF job: area_law, surface elements and v_eps as resolved, ODE counters" \
+    jq -e '.tolerances.model.method == "surface" and .tolerances.model.area_law == .resolved_case.model.area_law and .tolerances.model.surface_elements > 0 and .tolerances.model.v_eps > 0 and .counters.ode_steps > 0 and .counters.rhs_evals >= .counters.ode_steps' "$T/body"
+check "provenance of the 6-DOF job: solver version, libraries and case hash" \
+    jq -e '(.solver.version | length) > 0 and (.libraries.gsl | length) > 0 and (.case_sha256 | test("^[0-9a-f]{64}$")) and (.job_hash | test("^[0-9a-f]{64}$"))' "$T/body"
 
 # ---- idempotency ----
 code=$(http POST /v1/jobs --data-binary @"$T/case.json")
