@@ -210,6 +210,10 @@ double wt_waves_cs(const wt_waves_material *m);
 
 /* factor(t) as defined for wt_waves_history (right-continuous at a jump, left at t[n-1]). */
 double wt_waves_history_eval(const wt_waves_history *h, double t);
+/* The one-sided limits of factor at t: side < 0 from the left (0 at t <= t[0]), side > 0 from
+ * the right (0 at t >= t[n-1]), side 0 the value itself (wt_waves_history_eval). They differ at
+ * the jumps only, where an exact integrator splits its step. */
+double wt_waves_history_limit(const wt_waves_history *h, double t, int side);
 /* d factor / dt at t: the slope of the piece holding t (0 outside [t[0], t[n-1]]). */
 double wt_waves_history_slope(const wt_waves_history *h, double t);
 /* The k-fold integral from 0 to t of factor, k = 0..3 (k = 0 is the value), exact: units s^k. */
@@ -274,6 +278,47 @@ static inline void wt_lag_step_apply(const wt_lag_step *s, double qa, double qb,
  * exact for the piecewise-linear q (series for |lambda h| < 0.1). lambda in 1/s, any finite
  * value (negative: a relaxation). Errors: WT_EINVAL for a non-finite lambda, decreasing ts. */
 wt_status wt_lag_response(const wt_waves_history *h, double lambda, const double *ts, size_t n_t, double *z);
+
+/* ---------------------------------------------------------------- standard linear solid */
+
+/* Standard linear solid (appendix K Eq. 33): the complex eigenfrequency omega_R + i omega_I
+ * (decay for omega_I > 0, time factor exp(i omega t)) of a mode whose elastic frequency with
+ * the relaxed modulus is omega_o, i.e. the root of omega^2 = omega_o^2 beta(omega) with
+ * beta = (1 + i omega tau_sigma) / (1 + i omega tau_epsilon), by Newton from omega_o beta^1/2.
+ * WT_ENOCONV if Newton fails. seed_approx: Eq. (34) instead (two fixed-point steps). */
+wt_status wt_sls_omega(double omega_o, double tau_sigma, double tau_epsilon, int seed_approx, double *omega_r,
+                       double *omega_i);
+
+/* Partial fractions of one mode of the standard linear solid (waves_sls.c): with w2 the mode's
+ * relaxed omega_o^2, its complex root omega_R + i omega_I = (wr, wi) and real root s3, the
+ * transfer function s^p (1 + te s)^m (1 + ts s)^n / (C(s) (1 + ts s)^d4) (C(s) = te s^3 + s^2 +
+ * w2 ts s + w2, d4 0 or 1) is c0 + its poles' terms, so that its response to a forcing g is
+ *     c0 g + p1 (y' + wi y) - p2 y + r3 z3 + r4 z4,
+ * y the response of y'' + 2 wi y' + (wr^2 + wi^2) y = g, z3 and z4 those of the lags z' = s3 z + g
+ * and z' = -z / ts + g. */
+typedef struct wt_sls_pf {
+    double c0, p1, p2, r3, r4;
+} wt_sls_pf;
+wt_sls_pf wt_sls_fractions(double w2, double te, double ts, double wr, double wi, double s3, int p, int m, int n, int d4);
+
+/* One mode of material m loaded by surface tractions, its modal force g(t) (rad/s^2 per unit
+ * coordinate): the displacement coordinate a = c0 g + cy y + cyd y' + c3 z3 + c4 z4 (multiplying
+ * the elastic mode shape) and the stress coordinate b = d0 g + dy y + dyd y' + d3 z3 (multiplying
+ * the elastic mode's stresses), with y'' + 2 zeta omega y' + omega^2 y = g, z3' = s3 z3 + g,
+ * z4' = -z4 / tau_sigma + g, all at rest at t = 0. The static part that goes with it is the
+ * elastic static field times the traction P for the stresses, and for the displacements times P
+ * (elastic, damped modes) or the creep h = beta^-1 P = (te/ts) P + ((ts - te)/ts^2) z4[P]
+ * (exact). Elastic (m->viscoelastic 0): omega = omega_o, zeta 0, a = b = y - g / omega_o^2.
+ * Damped modes (Eq. 28-30): the oscillator of the complex root, a = b = -y'' / omega_o^2.
+ * Exact: the third-order modal equation above; s3 < 0 is the relaxation root (c3, c4, d3 are 0
+ * otherwise). omega_o > 0 in rad/s. Errors: WT_EINVAL (omega_o or the taus), WT_ENOCONV (no
+ * complex root), WT_EUNSUPPORTED (an over-damped pair), WT_ESOLVER (a multiple real root). */
+typedef struct wt_sls_mode {
+    double omega, zeta, s3;
+    double c0, cy, cyd, c3, c4;
+    double d0, dy, dyd, d3;
+} wt_sls_mode;
+wt_status wt_sls_traction_mode(double omega_o, const wt_waves_material *m, wt_sls_mode *out);
 
 /* ---------------------------------------------------------------- results */
 

@@ -57,6 +57,26 @@ double wt_waves_history_slope(const wt_waves_history *h, double t)
     return (h->f[i + 1] - h->f[i]) / (h->t[i + 1] - h->t[i]);
 }
 
+double wt_waves_history_limit(const wt_waves_history *h, double t, int side)
+{
+    size_t n = h->n;
+    if (n == 0) return 0.0;
+    if (side > 0) return t >= h->t[n - 1] ? 0.0 : wt_waves_history_eval(h, t);
+    if (side < 0) {
+        if (t <= h->t[0] || t > h->t[n - 1]) return 0.0;
+        size_t lo = 0, hi = n - 1; /* the last i with t[i] < t: then t[i] < t <= t[i + 1] */
+        while (hi - lo > 1) {
+            size_t mid = (lo + hi) / 2;
+            if (h->t[mid] < t)
+                lo = mid;
+            else
+                hi = mid;
+        }
+        return h->f[lo] + (h->f[lo + 1] - h->f[lo]) * (t - h->t[lo]) / (h->t[lo + 1] - h->t[lo]);
+    }
+    return wt_waves_history_eval(h, t);
+}
+
 /* x^k / k! */
 static double pw(double x, int k)
 {

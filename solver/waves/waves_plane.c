@@ -577,80 +577,11 @@ void wt_radial_stress(const wt_radial *s, double r, double u, double du, double 
     if (trz) *trz = 0;
 }
 
-wt_status wt_sls_omega(double omega_o, double tau_sigma, double tau_epsilon, int seed_approx, double *omega_r,
-                       double *omega_i)
-{
-    double complex w;
-#define BETA(x) ((1.0 + I * (x) * tau_sigma) / (1.0 + I * (x) * tau_epsilon))
-    if (seed_approx) {
-        /* Eq. (34): omega_co = omega_o (|beta^1/2(omega_o)| + i Im beta^1/2(omega_o)), then
-         * omega_R = omega_o |beta^1/2(omega_co)|, omega_I = omega_o Im beta^1/2(omega_co). */
-        double complex s0 = csqrt(BETA(omega_o));
-        double complex wco = omega_o * (cabs(s0) + I * cimag(s0));
-        double complex s1 = csqrt(BETA(wco));
-        *omega_r = omega_o * cabs(s1);
-        *omega_i = omega_o * cimag(s1);
-        return WT_OK;
-    }
-    w = omega_o * csqrt(BETA(omega_o));
-    for (int it = 0; it < 60; it++) {
-        double complex den = 1.0 + I * w * tau_epsilon;
-        double complex F = w * w - omega_o * omega_o * BETA(w);
-        double complex dF = 2.0 * w - omega_o * omega_o * I * (tau_sigma - tau_epsilon) / (den * den);
-        double complex dw = F / dF;
-        w -= dw;
-        if (cabs(dw) <= 1e-15 * cabs(w)) {
-            *omega_r = creal(w);
-            *omega_i = cimag(w);
-            return creal(w) > 0 && cimag(w) >= 0 ? WT_OK : WT_ENOCONV;
-        }
-    }
-#undef BETA
-    return WT_ENOCONV;
-}
-
 static int is_traction(wt_waves_load_kind k) { return k == WT_LOAD_PRESSURE || k == WT_LOAD_SHEAR; }
 static int is_velocity(wt_waves_load_kind k) { return k == WT_LOAD_RADIAL_VELOCITY || k == WT_LOAD_AXIAL_VELOCITY; }
 static int is_axial(wt_waves_load_kind k)
 {
     return k == WT_LOAD_SHEAR || k == WT_LOAD_AXIAL_VELOCITY || k == WT_LOAD_AXIAL_DISPLACEMENT;
-}
-
-/* Partial fractions of one mode of the standard linear solid: G(s) = c0 + sum r_k / (s - s_k)
- * over the roots of C(s) = tau_e s^3 + s^2 + w^2 tau_s s + w^2 - the complex pair s1 (and its
- * conjugate) and the real s3 - and, when the denominator carries (1 + tau_s s), s4 = -1/tau_s.
- * The numerator is s^p (1 + tau_e s)^m (1 + tau_s s)^n. */
-typedef struct sls_pf {
-    double c0, p1, p2, r3, r4; /* response c0 f + p1 (y' + wi y) - p2 y + r3 z3 + r4 z4 */
-} sls_pf;
-
-static double complex sls_num(double complex x, double te, double ts, int p, int m, int n)
-{
-    double complex v = 1.0;
-    for (int i = 0; i < p; i++) v *= x;
-    for (int i = 0; i < m; i++) v *= 1 + te * x;
-    for (int i = 0; i < n; i++) v *= 1 + ts * x;
-    return v;
-}
-
-static sls_pf sls_fractions(double w2, double te, double ts, double wr, double wi, double s3, int p, int m, int n, int d4)
-{
-    double complex s1 = -wi + I * wr, x3 = s3, x4 = -1 / ts;
-#define CPOLY(x) (te * (x) * (x) * (x) + (x) * (x) + w2 * ts * (x) + w2)
-#define CDER(x) (3 * te * (x) * (x) + 2 * (x) + w2 * ts)
-#define DERD(x) (d4 ? ts * CPOLY(x) + (1 + ts * (x)) * CDER(x) : CDER(x))
-    double complex r1 = sls_num(s1, te, ts, p, m, n) / DERD(s1);
-    sls_pf f;
-    f.p1 = 2 * creal(r1);
-    f.p2 = 2 * cimag(r1) * wr;
-    f.r3 = creal(sls_num(x3, te, ts, p, m, n) / DERD(x3));
-    f.r4 = d4 ? creal(sls_num(x4, te, ts, p, m, n) / (ts * CPOLY(x4))) : 0.0;
-    int deg_num = p + m + n, deg_den = 3 + d4;
-    f.c0 = deg_num < deg_den ? 0.0 : pow(te, m) * pow(ts, n) / (te * (d4 ? ts : 1.0));
-#undef CPOLY
-#undef CDER
-#undef DERD
-    return f;
 }
 
 wt_status wt_radial_response(wt_radial *s, const wt_radial_load *ld, size_t n_modes, const double *t, size_t n_t,
@@ -732,8 +663,8 @@ wt_status wt_radial_response(wt_radial *s, const wt_radial_load *ld, size_t n_mo
                 break;
             }
             int pw = vel ? 1 : 2;
-            sls_pf g = sls_fractions(w2, te, ts, wr, wi, s3, pw, trac ? 2 : 1, 0, trac);
-            sls_pf gb = sls_fractions(w2, te, ts, wr, wi, s3, pw, trac ? 1 : 0, trac ? 0 : 1, 0);
+            wt_sls_pf g = wt_sls_fractions(w2, te, ts, wr, wi, s3, pw, trac ? 2 : 1, 0, trac);
+            wt_sls_pf gb = wt_sls_fractions(w2, te, ts, wr, wi, s3, pw, trac ? 1 : 0, trac ? 0 : 1, 0);
             st = wt_lag_response(hist, s3, t, n_t, z3);
             if (st != WT_OK) break;
             for (size_t k = 0; k < n_t; k++) {

@@ -97,14 +97,6 @@ void wt_radial_stress(const wt_radial *s, double r, double u, double du, double 
 double wt_radial_speed(const wt_radial *s, size_t i);
 double wt_radial_travel_time(const wt_radial *s);
 
-/* Standard linear solid (appendix K Eq. 33): the complex eigenfrequency omega_R + i omega_I
- * (decay for omega_I > 0, time factor exp(i omega t)) of a mode whose elastic frequency with
- * the relaxed modulus is omega_o, i.e. the root of omega^2 = omega_o^2 beta(omega) with
- * beta = (1 + i omega tau_sigma) / (1 + i omega tau_epsilon), by Newton from omega_o beta^1/2.
- * WT_ENOCONV if Newton fails. seed_approx: Eq. (34) instead (two fixed-point steps). */
-wt_status wt_sls_omega(double omega_o, double tau_sigma, double tau_epsilon, int seed_approx, double *omega_r,
-                       double *omega_i);
-
 /* One load case on a wt_radial. */
 typedef struct wt_radial_load {
     wt_waves_load_kind kind; /* pressure/shear (traction), *_displacement, *_velocity */
