@@ -23,7 +23,7 @@
 #define PSI 6894.757293168361
 #define RHO (8.7e-5 * 4.4482216152605 / IN / (IN * IN * IN))
 
-static const wt_axisym_geom G = {0.25 * IN, 3 * IN, 4 * IN, 4.5e4 * PSI, 0.48, RHO};
+static const wt_axisym_geom G = {0.25 * IN, 3 * IN, 4 * IN, 4.5e4 * PSI, 0.48, RHO, 0};
 static const double SR[] = {0.25 * IN, 0.5 * IN, 1.0 * IN, 0.25 * IN, 0.5 * IN};
 static const double SZ[] = {2.0 * IN, 2.0 * IN, 2.0 * IN, 2.6 * IN, 2.6 * IN};
 static const int INTERIOR[] = {0, 1, 1, 0, 1};
@@ -122,7 +122,7 @@ static double time_modal(const wt_axisym_spec *s, int runs, wt_axisym_result **r
 static double time_fe(int N, int runs, fe_axi_result **res)
 {
     fe_axi_spec s = {G.r_inner, G.r_outer, G.length, G.E, G.nu, G.density, 1, 0, 1.5 * IN, 2.5 * IN, 4, TRAP_T, TRAP_F,
-                     1e5, 0, 0, (int)lround(2.75 * N), 4 * N, 0.1e-6, 100e-6, 0, 5, SR, SZ};
+                     1e5, 0, 0, (int)lround(2.75 * N), 4 * N, 0.1e-6, 100e-6, 0, 5, SR, SZ, 0, 0, 0, 0};
     double t[9];
     *res = NULL;
     for (int r = 0; r < runs; r++) {

@@ -2,7 +2,8 @@
  * appendices E, F, K and L).
  *
  * A hollow cylinder r_inner <= r <= r_outer, 0 <= z <= length, of linear elastic tissue, traction
- * free on r = r_outer, is loaded on part of its inner surface (the footprint z_a <= z <= z_b).
+ * free on r = r_outer (or fixed there, u = w = 0: tissue held by a rigid container), is loaded on
+ * part of its inner surface (the footprint z_a <= z <= z_b).
  * Problem 1 (WT_AXISYM_RADIAL): radial load, u = sigma_zz = 0 at z = 0 and z = length, so that
  * u ~ sin(k z), w ~ cos(k z) with k = m pi / length. Problem 2 (WT_AXISYM_AXIAL): axial load,
  * w = tau_rz = 0 at the ends, u ~ cos(k z), w ~ sin(k z).
@@ -22,12 +23,14 @@
 #include <stddef.h>
 
 #include "base.h"
+#include "waves/waves.h" /* wt_sls_method */
 
 typedef enum wt_axisym_problem { WT_AXISYM_RADIAL = 1, WT_AXISYM_AXIAL = 2 } wt_axisym_problem;
 
 typedef struct wt_axisym_geom {
     double r_inner, r_outer, length; /* m */
-    double E, nu, density;           /* Pa, -, kg/m3 */
+    double E, nu, density;           /* Pa, -, kg/m3; E is the relaxed modulus of a viscoelastic solid */
+    int outer_fixed;                 /* 0: traction-free outer surface (Eq. 2-17b); 1: u = w = 0 there */
 } wt_axisym_geom;
 
 /* Lame constants and wave speeds of g; WT_ERANGE (recorded in err) for a non-physical geometry
@@ -96,7 +99,8 @@ double wt_axisym_mode_radial_norm_quad(const wt_axisym_geom *g, const wt_axisym_
 
 /* Coefficients of the static radial solution (A5) for one wave number kz whose inner-surface
  * Fourier amplitude of load is 1: problem 1 a unit pressure (sigma_rr(r_inner) = -1 sin kz),
- * problem 2 a unit axial traction (tau_rz(r_inner) = -1 sin kz); outer surface free. */
+ * problem 2 a unit axial traction (tau_rz(r_inner) = -1 sin kz); outer surface free, or fixed
+ * (u = w = 0) with g->outer_fixed. */
 wt_status wt_axisym_static_coef(const wt_axisym_geom *g, double kz, wt_axisym_problem pb, double coef[4]);
 /* Radial functions of that static solution at r (problem-1 convention), as wt_axisym_mode_radial. */
 void wt_axisym_static_radial(const wt_axisym_geom *g, double kz, const double coef[4], double r, double out[6]);
@@ -117,12 +121,19 @@ typedef enum wt_axisym_drive {
 
 /* A projectile moving along the tract (the axis of the cylinder): the coupling of issue item 6.
  * The tip is at depth depth[i] (m, nondecreasing) at time t[i] (s, increasing), linear between
- * samples and still after the last; depth 0 is z = z_entry of the cylinder. The body's radius at
- * distance zeta behind the tip is radius(zeta), linear between the n_profile samples (zeta[0] =
- * 0, increasing; radius >= 0). A ring of the wall is in contact while 0 <= zeta <= zeta[last]
- * at its centre, where its radial displacement is prescribed to radius(zeta) (the wall follows
- * the body: velocity = speed * d radius / d zeta); before the tip arrives and after the body
- * has passed, the ring is traction free. All arrays borrowed. */
+ * samples and still after the last; depth 0 is z = z_entry of the cylinder. The wall's radial
+ * displacement at distance zeta behind the tip is radius(zeta) (the body's radius, or what the
+ * caller maps it to), linear between the n_profile samples (zeta[0] = 0, increasing; radius >=
+ * 0); the wall follows the body, velocity = speed * d radius / d zeta. With the ring-average
+ * constraint (the default) a ring is in contact while any part of it is (the tip has reached
+ * its near edge, the body's end not yet passed its far edge) and its average displacement is
+ * prescribed to the average of radius(zeta) over the ring (0 ahead of the tip, radius(zeta_last)
+ * behind the body), taken once that average has caught up with the ring's own displacement
+ * (a unilateral contact: the wall ahead of the tip, pushed out by its neighbours, is not pulled
+ * back, and the prescribed displacement never jumps); the rings' prescribed volume rate is that
+ * of the continuous profile. With centre collocation a ring is
+ * in contact while 0 <= zeta <= zeta_last at its centre, where u = radius(zeta). Before the
+ * tip arrives and after the body has passed, a ring is traction free. All arrays borrowed. */
 typedef struct wt_axisym_track {
     size_t n;
     const double *t, *depth;
@@ -160,6 +171,13 @@ typedef struct wt_axisym_spec {
      * tractions, point displacements): once the modes resolve axial detail finer than the rings
      * its inverse has growing solutions, which the solver detects (WT_ENOCONV). */
     int centre_collocation;
+    /* Standard linear solid (appendix K section 2b, Eq. 33) applied to the whole elastic tensor,
+     * geom.E its relaxed modulus: viscoelastic 0 is the elastic solid; sls_method as for the
+     * plane models (waves.h): the exact third-order modal equations with the creeping static
+     * part, or the seed's damped oscillators (Eq. 26-30, 34) with the relaxed one. */
+    int viscoelastic;
+    double tau_sigma, tau_epsilon; /* s, tau_sigma > tau_epsilon > 0 */
+    wt_sls_method sls_method;
     double dt, duration; /* s; the histories are sampled at t = i dt, i = 0..round(duration/dt) */
     size_t n_stations;
     const double *st_r, *st_z; /* m */
@@ -182,7 +200,8 @@ typedef struct wt_axisym_result {
     double *ring_drive;          /* the modal solution's u or w matched to it (ring average, or
                                     centre value with centre_collocation), m */
     size_t n_modes;
-    double *freq_hz;             /* [n_modes], ordered by m then j */
+    double *freq_hz;             /* [n_modes], ordered by m then j (viscoelastic: omega_R / 2 pi) */
+    double *zeta;                /* [n_modes]: damping ratio of each mode's oscillator (0 elastic) */
     int n_axial, n_radial, n_static;
     /* Map (when asked for) */
     int map_nr, map_nz;
@@ -211,7 +230,8 @@ double wt_axisym_falloff_exponent(size_t n, const double *r, const double *peak)
 
 /* Plane-strain (Lame) static sigma_rr(r_inner) for a prescribed u(r_inner) = u0 with a free outer
  * surface (appendix G, Eq. C8); generalized: the same with zero axial force instead of zero
- * axial strain. Pa. */
+ * axial strain. With a fixed outer surface (u(r_outer) = 0) the plane-strain value whatever
+ * generalized says: w = 0 on r_outer keeps eps_zz = 0 in the middle of a long footprint. Pa. */
 double wt_axisym_lame_srr(const wt_axisym_geom *g, double u0, int generalized);
 
 #endif

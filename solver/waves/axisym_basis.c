@@ -154,13 +154,25 @@ static void fill_rows(const wt_axisym_lame *L, double k, double r, const axi_col
     }
 }
 
+/* a fixed surface: the displacements, scaled like the traction rows (1/m) */
+static void fill_disp_rows(double scale, const axi_col c[4], double m[2][4])
+{
+    for (int i = 0; i < 4; i++) {
+        m[0][i] = c[i].u * scale;
+        m[1][i] = c[i].w * scale;
+    }
+}
+
 void axi_dyn_matrix(const wt_axisym_geom *g, const wt_axisym_lame *L, const axi_dyn *d, double m[4][4])
 {
     axi_col c[4];
     axi_dyn_cols(g, L, d, g->r_inner, c);
     fill_rows(L, d->k, g->r_inner, c, (double(*)[4])m[0]);
     axi_dyn_cols(g, L, d, g->r_outer, c);
-    fill_rows(L, d->k, g->r_outer, c, (double(*)[4])m[2]);
+    if (g->outer_fixed)
+        fill_disp_rows(1.0 / (g->r_outer - g->r_inner), c, (double(*)[4])m[2]);
+    else
+        fill_rows(L, d->k, g->r_outer, c, (double(*)[4])m[2]);
 }
 
 void axi_static_matrix(const wt_axisym_geom *g, const wt_axisym_lame *L, double k, double m[4][4])
@@ -169,5 +181,8 @@ void axi_static_matrix(const wt_axisym_geom *g, const wt_axisym_lame *L, double 
     axi_static_cols(g, L, k, g->r_inner, c);
     fill_rows(L, k, g->r_inner, c, (double(*)[4])m[0]);
     axi_static_cols(g, L, k, g->r_outer, c);
-    fill_rows(L, k, g->r_outer, c, (double(*)[4])m[2]);
+    if (g->outer_fixed)
+        fill_disp_rows(1.0 / (g->r_outer - g->r_inner), c, (double(*)[4])m[2]);
+    else
+        fill_rows(L, k, g->r_outer, c, (double(*)[4])m[2]);
 }

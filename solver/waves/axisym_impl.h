@@ -33,7 +33,8 @@ void axi_col_stress(const wt_axisym_lame *L, double k, double r, const axi_col *
 void axi_combine(const wt_axisym_lame *L, double k, double r, const axi_col c[4], const double coef[4],
                  double out[6]);
 /* Boundary matrix rows {srr(r_inner), trz(r_inner), srr(r_outer), trz(r_outer)} / mu of the
- * dynamic (static when om2 < 0 is passed as NAN) columns: m[row][col]. */
+ * dynamic or static columns: m[row][col]. With a fixed outer surface the last two rows are
+ * {u_bar(r_outer), w_bar(r_outer)} / (r_outer - r_inner). */
 void axi_dyn_matrix(const wt_axisym_geom *g, const wt_axisym_lame *L, const axi_dyn *d, double m[4][4]);
 void axi_static_matrix(const wt_axisym_geom *g, const wt_axisym_lame *L, double k, double m[4][4]);
 

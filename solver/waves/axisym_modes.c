@@ -10,8 +10,9 @@
  * reciprocal condition number without a sign change is searched (golden section) for a hidden
  * close pair or a double root. Roots are refined by Brent's method, the null vector of M_e comes
  * from its SVD, and the modal norm from the reciprocity identity
- *     rho int |Phi|^2 dV = - oint Phi . d t(omega^2) / d omega^2 dA   (t: surface traction)
- * whose surface terms are exact; Gauss-Legendre quadrature is the fallback and the check.
+ *     rho int |Phi|^2 dV = - oint (Phi . dt/d omega^2 - t . dPhi/d omega^2) dA   (t: surface traction)
+ * whose surface terms are exact (on a free surface t = 0, on a fixed one Phi = 0);
+ * Gauss-Legendre quadrature is the fallback and the check.
  */
 #include "axisym_impl.h"
 
@@ -384,17 +385,27 @@ static double radial_norm_identity(const wt_axisym_geom *g, const wt_axisym_lame
     double spacing = 2 * L->cs * L->cs * dq * fmax(sqrt(fmax(q2, 0)), dq);
     if (p2 > 0) spacing = fmin(spacing, 2 * L->cd * L->cd * dq * fmax(sqrt(p2), dq));
     double h = 1e-2 * fmin(spacing, near);
-    double t0[4], disp[4], tp[4], tm[4], d1[4], d2[4];
+    double t0[4], disp[4], tp[4], tm[4], up[4], um[4], d1[4], d2[4], e1[4], e2[4];
     boundary_stress(g, L, k, om2, coef, t0, disp);
-    boundary_stress(g, L, k, om2 + h, coef, tp, NULL);
-    boundary_stress(g, L, k, om2 - h, coef, tm, NULL);
-    for (int i = 0; i < 4; i++) d1[i] = (tp[i] - tm[i]) / (2 * h);
-    boundary_stress(g, L, k, om2 + 0.5 * h, coef, tp, NULL);
-    boundary_stress(g, L, k, om2 - 0.5 * h, coef, tm, NULL);
-    for (int i = 0; i < 4; i++) d2[i] = (tp[i] - tm[i]) / h;
-    double dt[4];
-    for (int i = 0; i < 4; i++) dt[i] = (4 * d2[i] - d1[i]) / 3;
-    double outer = g->r_outer * (disp[2] * dt[2] + disp[3] * dt[3]);
+    boundary_stress(g, L, k, om2 + h, coef, tp, up);
+    boundary_stress(g, L, k, om2 - h, coef, tm, um);
+    for (int i = 0; i < 4; i++) {
+        d1[i] = (tp[i] - tm[i]) / (2 * h);
+        e1[i] = (up[i] - um[i]) / (2 * h);
+    }
+    boundary_stress(g, L, k, om2 + 0.5 * h, coef, tp, up);
+    boundary_stress(g, L, k, om2 - 0.5 * h, coef, tm, um);
+    for (int i = 0; i < 4; i++) {
+        d2[i] = (tp[i] - tm[i]) / h;
+        e2[i] = (up[i] - um[i]) / h;
+    }
+    double dt[4], du[4];
+    for (int i = 0; i < 4; i++) {
+        dt[i] = (4 * d2[i] - d1[i]) / 3;
+        du[i] = (4 * e2[i] - e1[i]) / 3;
+    }
+    /* the inner surface is free (t0 = 0 there); the outer one free or fixed */
+    double outer = g->r_outer * (g->outer_fixed ? -(t0[2] * du[2] + t0[3] * du[3]) : disp[2] * dt[2] + disp[3] * dt[3]);
     double inner = g->r_inner * (disp[0] * dt[0] + disp[1] * dt[1]);
     return -(outer - inner) / L->rho;
 }

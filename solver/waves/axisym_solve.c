@@ -21,6 +21,16 @@
  * is the convolution the seed's Eq. (2-25) approximates with an assumed time profile f_p.
  * Time-delayed excitation (appendix L, Eq. 11): ring k's load acts as f(t - z_ck / V_p); a
  * displacement-driven ring is traction free until then.
+ *
+ * Viscoelastic tissue (appendix K section 2b, Eq. 26-34): the standard linear solid applied to
+ * the whole elastic tensor keeps the elastic mode shapes of the relaxed modulus (correspondence
+ * principle), so each mode's coordinate is a fixed linear filter of its modal force g (the seed's
+ * damped oscillator, or the exact third-order modal equation: a damped oscillator plus the
+ * mode's relaxation lag, waves_sls.c) and the static part creeps under each ring's traction (a
+ * lag of P common to all modes). Every state - oscillator (y, y'), relaxation lag, creep lag -
+ * advances exactly over a step with the tractions linear in it (waves_history.c), so the
+ * marching and the influence method are those of the elastic case with a different step
+ * matrix; the elastic case is the oscillator alone, y = q.
  */
 #include "axisym_impl.h"
 
@@ -31,64 +41,9 @@
 
 #define NQ 6 /* u, w, srr, stt, szz, trz */
 
-/* ---- piecewise-linear histories ------------------------------------------------------------- */
+/* ---- piecewise-linear histories: waves_history.c ---------------------------------------------- */
 
-typedef struct hist {
-    size_t n;
-    const double *t, *f;
-    double *cum; /* cum[i] = int_0^{t_i} f, for velocity histories */
-} hist;
-
-enum { H_LEFT, H_RIGHT, H_INSTANT };
-
-/* f(t): linear between samples, 0 before the first and after the last sample; two equal times
- * make a jump. H_LEFT / H_RIGHT: the limit from that side; H_INSTANT: the value at the instant
- * (right-continuous at a jump, f[n-1] at the last time), as wt_waves_history_eval. */
-static double hist_val(const hist *h, double t, int side)
-{
-    size_t n = h->n;
-    if (t < h->t[0] || t > h->t[n - 1]) return 0.0;
-    if (t == h->t[n - 1] && side == H_RIGHT) return 0.0;
-    if (t == h->t[0] && side == H_LEFT) return 0.0;
-    if (n == 1) return h->f[0];
-    size_t lo, hi;
-    if (side == H_LEFT) { /* first index with t[hi] >= t, interpolate from hi - 1 */
-        size_t a = 0, b = n - 1;
-        while (a < b) {
-            size_t mid = (a + b) / 2;
-            if (h->t[mid] >= t) b = mid; else a = mid + 1;
-        }
-        hi = a;
-        lo = hi - 1;
-    } else { /* last index with t[lo] <= t, interpolate to lo + 1 */
-        size_t a = 0, b = n - 1;
-        while (a < b) {
-            size_t mid = (a + b + 1) / 2;
-            if (h->t[mid] <= t) a = mid; else b = mid - 1;
-        }
-        lo = a;
-        if (lo == n - 1) return h->f[n - 1]; /* the instant of the last time */
-        hi = lo + 1;
-    }
-    double dt = h->t[hi] - h->t[lo];
-    if (dt <= 0) return side == H_LEFT ? h->f[lo] : h->f[hi];
-    return h->f[lo] + (h->f[hi] - h->f[lo]) * (t - h->t[lo]) / dt;
-}
-
-/* int_{-inf}^{t} f: exact for the piecewise-linear f. */
-static double hist_int(const hist *h, double t)
-{
-    size_t n = h->n;
-    if (t <= h->t[0] || n < 2) return 0.0;
-    if (t >= h->t[n - 1]) return h->cum[n - 1];
-    size_t lo = 0, hi = n - 1;
-    while (hi - lo > 1) {
-        size_t mid = (lo + hi) / 2;
-        if (h->t[mid] <= t) lo = mid; else hi = mid;
-    }
-    double fl = h->f[lo], ft = hist_val(h, t, H_LEFT), dt = t - h->t[lo];
-    return h->cum[lo] + 0.5 * (fl + ft) * dt;
-}
+enum { H_LEFT = -1, H_INSTANT = 0, H_RIGHT = 1 };
 
 static double lin_interp(size_t n, const double *x, const double *y, double v)
 {
@@ -111,8 +66,16 @@ typedef struct work {
     wt_axisym_problem pb;
     size_t nm, nr, ns, npts;
     wt_axisym_modes *modes;
-    double *om, *om2, *cs, *sn;  /* [nm]: omega, omega^2, cos, sin of omega dt */
-    double *q, *qd, *g0, *g1, *a; /* [nm] */
+    int exact;                   /* the exact standard linear solid: relaxation and creep lags */
+    wt_sls_mode *sm;             /* [nm]: how each coordinate follows its modal force */
+    wt_osc_step *osc;            /* [nm]: oscillator propagators over dt */
+    wt_lag_step *lag3;           /* [nm]: relaxation-lag propagators over dt (exact) */
+    wt_lag_step lag4;            /* creep lag over dt (exact) */
+    double creep_a, creep_b;     /* h = creep_a P + creep_b Z4 (1, 0 unless exact) */
+    double *y, *yd, *z3;         /* [nm] oscillator and relaxation-lag states */
+    double *Z4;                  /* [nr] creep-lag state of each ring traction (exact) */
+    double *g0, *g1, *a, *b, *z4; /* [nm] */
+    double *hw;                  /* [nr] creep of the ring tractions (the static displacement weight) */
     double *G;                   /* [nm * nr]: F / (rho N) */
     double *D;                   /* [nr * nm]: drive component of the mode at ring centres */
     double *US;                  /* [nr * nr]: static drive component at ring l from ring k */
@@ -128,18 +91,22 @@ typedef struct work {
     double *P, *Pn;              /* [nr] ring loads at t_n, t_{n+1} */
     double *target;              /* [nr] */
     int *active;                 /* [nr] */
-    hist h;
+    double *prof_int;            /* [n_profile] int_0^zeta of the track's profile (ring averages) */
+    double *udrive;              /* [nr] the matched displacement of each ring at the last record */
+    int *touched;                /* [nr] track: the body has caught up with the ring */
+    wt_waves_history h;          /* the load history (a view of the spec's arrays) */
 } work;
 
 static void work_free(work *w)
 {
     wt_axisym_modes_free(w->modes);
-    free(w->om); free(w->om2); free(w->cs); free(w->sn);
-    free(w->q); free(w->qd); free(w->g0); free(w->g1); free(w->a);
+    free(w->sm); free(w->osc); free(w->lag3);
+    free(w->y); free(w->yd); free(w->z3); free(w->Z4);
+    free(w->g0); free(w->g1); free(w->a); free(w->b); free(w->z4); free(w->hw);
     free(w->G); free(w->D); free(w->US); free(w->PS); free(w->SS); free(w->PM); free(w->SM);
     free(w->ZM); free(w->AM); free(w->mode_m);
     free(w->z1); free(w->z2); free(w->zc); free(w->delay); free(w->P); free(w->Pn);
-    free(w->target); free(w->active); free(w->h.cum);
+    free(w->target); free(w->active); free(w->prof_int); free(w->udrive); free(w->touched);
 }
 
 void wt_axisym_result_free(wt_axisym_result *r)
@@ -147,7 +114,7 @@ void wt_axisym_result_free(wt_axisym_result *r)
     if (!r) return;
     free(r->t); free(r->u); free(r->w); free(r->srr); free(r->stt); free(r->szz); free(r->trz); free(r->p);
     free(r->ring_z1); free(r->ring_z2); free(r->ring_load); free(r->ring_target); free(r->ring_drive);
-    free(r->freq_hz); free(r->map_r); free(r->map_z); free(r->map_peak_p); free(r->peak_p_vs_r);
+    free(r->freq_hz); free(r->zeta); free(r->map_r); free(r->map_z); free(r->map_peak_p); free(r->peak_p_vs_r);
     free(r);
 }
 
@@ -188,6 +155,9 @@ static wt_status check_spec(const wt_axisym_spec *s, wt_axisym_lame *L, wt_error
                                 i, s->st_r[i], s->st_z[i]);
     if (s->map_nr < 0 || s->map_nz < 0 || (long)s->map_nr * s->map_nz > 1000000L || !(s->map_threshold >= 0))
         return wt_error_set(err, WT_ERANGE, "/waves/map", "bad pressure map size or threshold");
+    if (s->viscoelastic && (!(s->tau_epsilon > 0) || !(s->tau_sigma > s->tau_epsilon) || !isfinite(s->tau_sigma) ||
+                            (unsigned)s->sls_method >= WT_SLS_METHOD_COUNT))
+        return wt_error_set(err, WT_EINVAL, "/waves/material/viscoelastic", "need tau_sigma > tau_epsilon > 0 and a known method");
     if (s->track) {
         const wt_axisym_track *tk = s->track;
         if (s->problem != WT_AXISYM_RADIAL)
@@ -261,25 +231,42 @@ static wt_status setup(work *w, wt_axisym_result *res, wt_progress *pg)
     wt_status st = wt_axisym_modes_create(g, sp->n_axial, sp->n_radial, sp->n_sub, &w->modes, pg);
     if (st != WT_OK) return st;
     nm = w->nm = wt_axisym_modes_count(w->modes);
-    ALLOC(w->om, nm); ALLOC(w->om2, nm); ALLOC(w->cs, nm); ALLOC(w->sn, nm);
-    ALLOC(w->q, nm); ALLOC(w->qd, nm); ALLOC(w->g0, nm); ALLOC(w->g1, nm); ALLOC(w->a, nm);
+    ALLOC(w->sm, nm); ALLOC(w->osc, nm); ALLOC(w->lag3, nm);
+    ALLOC(w->y, nm); ALLOC(w->yd, nm); ALLOC(w->z3, nm); ALLOC(w->Z4, nr);
+    ALLOC(w->g0, nm); ALLOC(w->g1, nm); ALLOC(w->a, nm); ALLOC(w->b, nm); ALLOC(w->z4, nm); ALLOC(w->hw, nr);
     ALLOC(w->G, nm * nr); ALLOC(w->D, nr * nm); ALLOC(w->US, nr * nr);
     ALLOC(w->PS, ns * NQ * nm); ALLOC(w->SS, ns * NQ * nr);
     ALLOC(w->PM, (size_t)sp->map_nr * nm); ALLOC(w->SM, npts * nr); ALLOC(w->mode_m, nm);
     ALLOC(w->ZM, (size_t)sp->n_axial * sp->map_nz); ALLOC(w->AM, (size_t)sp->n_axial * sp->map_nr);
     ALLOC(w->P, nr); ALLOC(w->Pn, nr); ALLOC(w->target, nr); ALLOC(w->active, nr);
-    ALLOC(res->freq_hz, nm);
+    ALLOC(w->udrive, nr); ALLOC(w->touched, nr);
+    ALLOC(res->freq_hz, nm); ALLOC(res->zeta, nm);
     res->n_modes = nm;
     const double ri = g->r_inner, rho = w->L.rho;
     const int radial = w->pb == WT_AXISYM_RADIAL;
+    const wt_waves_material mat = {g->E, g->density, g->nu, sp->viscoelastic, sp->tau_sigma, sp->tau_epsilon,
+                                   sp->sls_method};
+    w->exact = sp->viscoelastic && sp->sls_method == WT_SLS_EXACT;
+    w->creep_a = 1.0;
+    w->creep_b = 0.0;
+    if (w->exact) { /* h = beta^-1 P = (te/ts) P + ((ts - te)/ts^2) (e^(-t/ts) * P) */
+        w->creep_a = sp->tau_epsilon / sp->tau_sigma;
+        w->creep_b = (sp->tau_sigma - sp->tau_epsilon) / (sp->tau_sigma * sp->tau_sigma);
+        wt_lag_step_init(&w->lag4, -1.0 / sp->tau_sigma, sp->dt);
+    }
     for (size_t i = 0; i < nm; i++) {
         const wt_axisym_mode *mo = wt_axisym_modes_get(w->modes, i);
         double k = mo->kz;
-        w->om[i] = mo->omega;
-        w->om2[i] = mo->omega * mo->omega;
-        w->cs[i] = cos(mo->omega * sp->dt);
-        w->sn[i] = sin(mo->omega * sp->dt);
-        res->freq_hz[i] = mo->omega / (2 * M_PI);
+        if ((st = wt_sls_traction_mode(mo->omega, &mat, &w->sm[i])) != WT_OK)
+            return wt_error_set(err, st, "/waves/material/viscoelastic",
+                                "mode m=%d j=%d (%.6g Hz): no %s modal equation for this standard linear solid", mo->m, mo->j,
+                                mo->omega / (2 * M_PI), st == WT_EUNSUPPORTED ? "damped (it is over-damped)" : "exact");
+        const wt_sls_mode *q = &w->sm[i];
+        wt_osc_step_init(&w->osc[i], q->omega, q->zeta, sp->dt);
+        if (w->exact) wt_lag_step_init(&w->lag3[i], q->s3, sp->dt);
+        /* the frequency of the damped oscillation, omega_R = omega sqrt(1 - zeta^2) */
+        res->freq_hz[i] = q->omega * sqrt(1.0 - q->zeta * q->zeta) / (2 * M_PI);
+        res->zeta[i] = q->zeta;
         w->mode_m[i] = mo->m - 1;
         /* work of a unit traction on ring k: problem 1 pressure along +r on u_bar sin kz; problem
          * 2 traction along +z on w = -w_bar sin kz */
@@ -374,47 +361,120 @@ static void modal_force(const work *w, const double *P, double *g)
     }
 }
 
-/* One exact step of length h with the force linear from g0 to g1 (cos/sin given or computed). */
-static void advance(work *w, double h, const double *g0, const double *g1, int standard)
+/* One exact step of length h with the modal forces linear from g0 to g1 and the ring tractions
+ * from P0 to P1 (standard: h = dt, the propagators built once; otherwise built here). */
+static void advance(work *w, double h, const double *g0, const double *g1, const double *P0, const double *P1,
+                    int standard)
 {
     for (size_t i = 0; i < w->nm; i++) {
-        double om = w->om[i], om2 = w->om2[i];
-        double c, s;
-        if (standard) {
-            c = w->cs[i];
-            s = w->sn[i];
-        } else {
-            c = cos(om * h);
-            s = sin(om * h);
+        const wt_sls_mode *q = &w->sm[i];
+        wt_osc_step tmp;
+        const wt_osc_step *os = &w->osc[i];
+        if (!standard) {
+            wt_osc_step_init(&tmp, q->omega, q->zeta, h);
+            os = &tmp;
         }
-        double slope = h > 0 ? (g1[i] - g0[i]) / (h * om2) : 0.0;
-        double A = w->q[i] - g0[i] / om2, B = (w->qd[i] - slope) / om;
-        w->q[i] = g1[i] / om2 + A * c + B * s;
-        w->qd[i] = slope - A * om * s + B * om * c;
+        wt_osc_step_apply(os, g0[i], g1[i], &w->y[i], &w->yd[i]);
+        if (w->exact) {
+            wt_lag_step lt;
+            const wt_lag_step *ls = &w->lag3[i];
+            if (!standard) {
+                wt_lag_step_init(&lt, q->s3, h);
+                ls = &lt;
+            }
+            wt_lag_step_apply(ls, g0[i], g1[i], &w->z3[i]);
+        }
+    }
+    if (w->exact) {
+        wt_lag_step lt;
+        const wt_lag_step *ls = &w->lag4;
+        if (!standard) {
+            wt_lag_step_init(&lt, -1.0 / w->sp->tau_sigma, h);
+            ls = &lt;
+        }
+        for (size_t k = 0; k < w->nr; k++) wt_lag_step_apply(ls, P0[k], P1[k], &w->Z4[k]);
+    }
+}
+
+/* The coordinates a (displacement) and b (stress) of every mode and the creep weights h of the
+ * rings, for the tractions P (modal force g) acting now. */
+static void coordinates(work *w, const double *P, const double *g)
+{
+    size_t nm = w->nm, nr = w->nr;
+    if (w->exact) {
+        modal_force(w, w->Z4, w->z4); /* the creep lag of g_i is sum_k G_ik Z4_k */
+        for (size_t k = 0; k < nr; k++) w->hw[k] = w->creep_a * P[k] + w->creep_b * w->Z4[k];
+    } else {
+        memcpy(w->hw, P, nr * sizeof *w->hw);
+    }
+    for (size_t i = 0; i < nm; i++) {
+        const wt_sls_mode *q = &w->sm[i];
+        double a = q->c0 * g[i] + q->cy * w->y[i] + q->cyd * w->yd[i];
+        double b = q->d0 * g[i] + q->dy * w->y[i] + q->dyd * w->yd[i];
+        if (w->exact) {
+            a += q->c3 * w->z3[i] + q->c4 * w->z4[i];
+            b += q->d3 * w->z3[i];
+        }
+        w->a[i] = a;
+        w->b[i] = b;
     }
 }
 
 /* ring loads of a traction drive at time t (H_LEFT, H_RIGHT or H_INSTANT) */
 static void traction_loads(const work *w, double t, int side, double *P)
 {
-    for (size_t k = 0; k < w->nr; k++) P[k] = w->sp->amplitude * hist_val(&w->h, t - w->delay[k], side);
+    for (size_t k = 0; k < w->nr; k++) P[k] = w->sp->amplitude * wt_waves_history_limit(&w->h, t - w->delay[k], side);
 }
 
-/* prescribed displacement of ring k at t and whether the ring is in contact */
-static void displacement_targets(const work *w, double t, double *target, int *active)
+/* int_0^zeta of the track's body profile, extended by 0 ahead of the tip and by its last radius
+ * behind the body */
+static double profile_integral(const work *w, double zeta)
+{
+    const wt_axisym_track *tk = w->sp->track;
+    size_t n = tk->n_profile;
+    if (zeta <= 0) return 0.0;
+    if (zeta >= tk->zeta[n - 1]) return w->prof_int[n - 1] + tk->radius[n - 1] * (zeta - tk->zeta[n - 1]);
+    size_t lo = 0, hi = n - 1;
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (tk->zeta[mid] <= zeta) lo = mid; else hi = mid;
+    }
+    double x = zeta - tk->zeta[lo], r0 = tk->radius[lo];
+    double r1 = lin_interp(n, tk->zeta, tk->radius, zeta);
+    return w->prof_int[lo] + 0.5 * (r0 + r1) * x;
+}
+
+/* Prescribed displacement of ring k at t and whether the ring is in contact. With a track the
+ * body is a unilateral contact: a ring within the body's reach is taken only once the body's
+ * profile there has caught up with where the wall already is (the wall ahead of the tip is
+ * pushed out by its neighbours, which the profile does not know), so the prescribed displacement
+ * never jumps (a jump would be an impulse of unbounded stress under refinement); then it follows
+ * the body until the body's end has passed. latch: the marching records the contacts (the
+ * pre-scan for the divergence guard does not; it takes every ring within reach). */
+static void displacement_targets(work *w, double t, double *target, int *active, int latch)
 {
     const wt_axisym_spec *sp = w->sp;
     for (size_t k = 0; k < w->nr; k++) {
         if (sp->track) {
             const wt_axisym_track *tk = sp->track;
-            double depth = lin_interp(tk->n, tk->t, tk->depth, t);
-            double zeta = depth - (w->zc[k] - tk->z_entry);
-            active[k] = zeta >= 0 && zeta <= tk->zeta[tk->n_profile - 1];
-            target[k] = active[k] ? lin_interp(tk->n_profile, tk->zeta, tk->radius, zeta) : 0.0;
+            double depth = lin_interp(tk->n, tk->t, tk->depth, t), zmax = tk->zeta[tk->n_profile - 1], prof;
+            int reach;
+            if (sp->centre_collocation) { /* the profile at the ring centre */
+                double zeta = depth - (w->zc[k] - tk->z_entry);
+                reach = zeta >= 0 && zeta <= zmax;
+                prof = reach ? lin_interp(tk->n_profile, tk->zeta, tk->radius, zeta) : 0.0;
+            } else { /* its average over the ring, while any part of the ring is within reach */
+                double za = depth - (w->z1[k] - tk->z_entry), zb = depth - (w->z2[k] - tk->z_entry);
+                reach = za >= 0 && zb <= zmax;
+                prof = reach ? (profile_integral(w, za) - profile_integral(w, zb)) / (za - zb) : 0.0;
+            }
+            if (latch && reach && !w->touched[k] && prof >= w->udrive[k]) w->touched[k] = 1;
+            active[k] = reach && (!latch || w->touched[k]);
+            target[k] = active[k] ? prof : 0.0;
         } else {
             double tau = t - w->delay[k];
             active[k] = sp->v_p > 0 ? tau >= 0 : 1;
-            double v = sp->history_is_velocity ? hist_int(&w->h, tau) : hist_val(&w->h, tau, H_INSTANT);
+            double v = sp->history_is_velocity ? wt_waves_history_integral(&w->h, 1, tau) : wt_waves_history_eval(&w->h, tau);
             target[k] = active[k] ? sp->amplitude * v : 0.0;
         }
     }
@@ -427,18 +487,20 @@ static int cmp_dbl(const void *a, const void *b)
 }
 
 /* Outputs at time node n with the ring loads P (and their modal force g) acting at that instant:
- * u = sum_k u_sk P_k + sum a Phi, a = q - g / w^2. */
+ * u = sum_k u_sk h_k + sum a Phi, sigma = sum_k sigma_sk P_k + sum b Sigma (h = P, b = a for the
+ * elastic solid). */
 static void record(work *w, wt_axisym_result *res, size_t n, const double *P, const double *g)
 {
     size_t nm = w->nm, nr = w->nr, nt = res->n_t;
-    for (size_t i = 0; i < nm; i++) w->a[i] = w->q[i] - g[i] / w->om2[i];
+    coordinates(w, P, g);
     for (size_t s = 0; s < w->ns; s++) {
         double v[NQ];
         for (int c = 0; c < NQ; c++) {
             const double *ps = w->PS + (s * NQ + c) * nm, *ss = w->SS + (s * NQ + c) * nr;
+            const double *co = c < 2 ? w->a : w->b, *lo = c < 2 ? w->hw : P;
             double acc = 0;
-            for (size_t i = 0; i < nm; i++) acc += ps[i] * w->a[i];
-            for (size_t k = 0; k < nr; k++) acc += ss[k] * P[k];
+            for (size_t i = 0; i < nm; i++) acc += ps[i] * co[i];
+            for (size_t k = 0; k < nr; k++) acc += ss[k] * lo[k];
             v[c] = acc;
         }
         size_t o = s * nt + n;
@@ -450,8 +512,9 @@ static void record(work *w, wt_axisym_result *res, size_t n, const double *P, co
         const double *dl = w->D + l * nm, *ul = w->US + l * nr;
         double acc = 0;
         for (size_t i = 0; i < nm; i++) acc += dl[i] * w->a[i];
-        for (size_t k = 0; k < nr; k++) acc += ul[k] * P[k];
+        for (size_t k = 0; k < nr; k++) acc += ul[k] * w->hw[k];
         res->ring_drive[l * nt + n] = acc;
+        w->udrive[l] = acc;
         res->ring_load[l * nt + n] = P[l];
         res->ring_target[l * nt + n] = w->sp->drive == WT_AXISYM_DISPLACEMENT ? w->target[l] : NAN;
     }
@@ -460,7 +523,7 @@ static void record(work *w, wt_axisym_result *res, size_t n, const double *P, co
         memset(w->AM, 0, na * mnr * sizeof *w->AM);
         for (size_t ir = 0; ir < mnr; ir++) {
             const double *pm = w->PM + ir * nm;
-            for (size_t i = 0; i < nm; i++) w->AM[(size_t)w->mode_m[i] * mnr + ir] += pm[i] * w->a[i];
+            for (size_t i = 0; i < nm; i++) w->AM[(size_t)w->mode_m[i] * mnr + ir] += pm[i] * w->b[i];
         }
         for (size_t iz = 0; iz < mnz; iz++)
             for (size_t ir = 0; ir < mnr; ir++) {
@@ -533,7 +596,7 @@ static wt_status march(work *w, wt_axisym_result *res, wt_progress *pg)
     size_t nm = w->nm, nr = w->nr, nt = res->n_t;
     const double dt = sp->dt;
     wt_status st = WT_OK;
-    double *Afull = NULL, *known = NULL, *bk = NULL, *brk = NULL, *gm = NULL;
+    double *Afull = NULL, *known = NULL, *bk = NULL, *brk = NULL, *gm = NULL, *Pm = NULL, *Kc = NULL, *Z4k = NULL;
     infl f = {0};
     int *act_prev = NULL;
     double guard = INFINITY;
@@ -541,7 +604,7 @@ static wt_status march(work *w, wt_axisym_result *res, wt_progress *pg)
     if (sp->drive == WT_AXISYM_TRACTION) {
         /* breakpoints of every ring's history, for exact sub-steps */
         nbrk = nr * (w->h.n + 1);
-        if (!(brk = malloc(nbrk * sizeof *brk)) || !(gm = malloc(nm * sizeof *gm))) {
+        if (!(brk = malloc(nbrk * sizeof *brk)) || !(gm = malloc(nm * sizeof *gm)) || !(Pm = malloc(nr * sizeof *Pm))) {
             st = WT_ENOMEM;
             goto done;
         }
@@ -554,40 +617,48 @@ static wt_status march(work *w, wt_axisym_result *res, wt_progress *pg)
     } else {
         if (!(Afull = malloc(nr * nr * sizeof *Afull)) || !(known = malloc(nr * sizeof *known)) ||
             !(bk = malloc(nr * sizeof *bk)) || !(f.lu = malloc(nr * nr * sizeof *f.lu)) ||
-            !(act_prev = malloc(nr * sizeof *act_prev))) {
+            !(act_prev = malloc(nr * sizeof *act_prev)) || !(Kc = malloc(nm * sizeof *Kc)) ||
+            !(Z4k = malloc(nr * sizeof *Z4k))) {
             st = WT_ENOMEM;
             goto done;
         }
-        /* A_lk = US_lk - sum_i D_li G_ik sin(w dt) / (dt w^3) */
+        /* a_i(t1) = (known) + K_i g_i(t1), K_i the coefficient of the step's end load in the
+         * propagated coordinate; h_k(t1) = (known) + H1 P_k(t1). Then
+         * A_lk = H1 US_lk + sum_i D_li K_i G_ik (elastic: K_i = -sin(w dt) / (dt w^3), H1 = 1). */
+        double H1 = w->exact ? w->creep_a + w->creep_b * w->lag4.p2 / dt : 1.0;
+        for (size_t i = 0; i < nm; i++) {
+            const wt_sls_mode *q = &w->sm[i];
+            Kc[i] = q->c0 + q->cy * w->osc[i].b1b + q->cyd * w->osc[i].b2b;
+            if (w->exact) Kc[i] += q->c3 * w->lag3[i].p2 / dt + q->c4 * w->lag4.p2 / dt;
+        }
         for (size_t l = 0; l < nr; l++)
             for (size_t k = 0; k < nr; k++) {
                 double s = 0;
-                for (size_t i = 0; i < nm; i++)
-                    s += w->D[l * nm + i] * w->G[i * nr + k] * w->sn[i] / (dt * w->om2[i] * w->om[i]);
-                Afull[l * nr + k] = w->US[l * nr + k] - s;
+                for (size_t i = 0; i < nm; i++) s += w->D[l * nm + i] * Kc[i] * w->G[i * nr + k];
+                Afull[l * nr + k] = H1 * w->US[l * nr + k] + s;
             }
         /* divergence guard: no physical traction exceeds the static tractions of the largest
          * prescribed displacement by 1e8 (the dynamic ones are ~ rho c_d v, a few hundred
          * times the static ones at most) */
         double tmax = 0;
         for (size_t n = 0; n < nt; n++) {
-            displacement_targets(w, n * dt, w->target, w->active);
+            displacement_targets(w, n * dt, w->target, w->active, 0);
             for (size_t k = 0; k < nr; k++) tmax = fmax(tmax, fabs(w->target[k]));
         }
         guard = 1e8 * tmax * static_inverse_norm(w);
-        displacement_targets(w, 0.0, w->target, w->active);
+        displacement_targets(w, 0.0, w->target, w->active, 1);
         for (size_t k = 0; k < nr; k++) {
             act_prev[k] = -1;
             w->P[k] = 0; /* at rest at t = 0: the displacement drive starts from zero load */
         }
     }
     modal_force(w, w->P, w->g0);
-    for (size_t i = 0; i < nm; i++) {
-        w->q[i] = 0;
-        w->qd[i] = 0;
-    }
-    /* with a load already acting at t = 0 the cylinder starts from rest: q = 0 and the static
-     * part is balanced by a = -g0/w^2 (the response to a step at t = 0) */
+    memset(w->y, 0, nm * sizeof *w->y);
+    memset(w->yd, 0, nm * sizeof *w->yd);
+    memset(w->z3, 0, nm * sizeof *w->z3);
+    memset(w->Z4, 0, nr * sizeof *w->Z4);
+    /* with a load already acting at t = 0 the cylinder starts from rest: every state is 0 and
+     * the static part is balanced by the direct term of the coordinates (a = -g0/w^2) */
     size_t ib = 0;
     for (size_t n = 0; n < nt; n++) {
         res->t[n] = n * dt;
@@ -607,6 +678,7 @@ static wt_status march(work *w, wt_axisym_result *res, wt_progress *pg)
         if (sp->drive == WT_AXISYM_TRACTION) {
             double ta = t0;
             memcpy(gm, w->g0, nm * sizeof *gm);
+            memcpy(Pm, w->P, nr * sizeof *Pm);
             while (ib < nbrk && brk[ib] <= t0) ib++;
             int split = 0;
             while (ib < nbrk && brk[ib] < t1) {
@@ -614,22 +686,22 @@ static wt_status march(work *w, wt_axisym_result *res, wt_progress *pg)
                 if (tb <= ta) continue;
                 traction_loads(w, tb, H_LEFT, w->Pn);
                 modal_force(w, w->Pn, w->g1);
-                advance(w, tb - ta, gm, w->g1, 0);
-                traction_loads(w, tb, H_RIGHT, w->Pn); /* a jump changes g, not q */
-                modal_force(w, w->Pn, gm);
+                advance(w, tb - ta, gm, w->g1, Pm, w->Pn, 0);
+                traction_loads(w, tb, H_RIGHT, Pm); /* a jump changes g and P, not the states */
+                modal_force(w, Pm, gm);
                 ta = tb;
                 split = 1;
             }
             traction_loads(w, t1, H_LEFT, w->Pn);
             modal_force(w, w->Pn, w->g1);
-            advance(w, t1 - ta, gm, w->g1, !split);
+            advance(w, t1 - ta, gm, w->g1, Pm, w->Pn, !split);
             traction_loads(w, t1, H_RIGHT, w->P);
             if (memcmp(w->P, w->Pn, nr * sizeof *w->P) != 0)
                 modal_force(w, w->P, w->g0);
             else
                 memcpy(w->g0, w->g1, nm * sizeof *w->g0);
         } else {
-            displacement_targets(w, t1, w->target, w->active);
+            displacement_targets(w, t1, w->target, w->active, 1);
             if (memcmp(w->active, act_prev, nr * sizeof *act_prev) != 0) {
                 if ((st = influence_factor(w, Afull, w->active, &f)) != WT_OK) {
                     wt_error_set(err, st, "", "singular influence matrix at t = %g s", t1);
@@ -637,13 +709,30 @@ static wt_status march(work *w, wt_axisym_result *res, wt_progress *pg)
                 }
                 memcpy(act_prev, w->active, nr * sizeof *act_prev);
             }
-            /* known part of u at the ring centres at t1 (P(t1) = 0) */
-            for (size_t l = 0; l < nr; l++) known[l] = 0;
+            /* known part of u at the rings at t1 (P(t1) = 0): the states propagated with the
+             * step's end load zero */
+            for (size_t k = 0; k < nr; k++)
+                Z4k[k] = w->exact ? w->lag4.E * w->Z4[k] + (w->lag4.p1 - w->lag4.p2 / dt) * w->P[k] : 0.0;
+            if (w->exact) modal_force(w, Z4k, w->z4);
             for (size_t i = 0; i < nm; i++) {
-                double om = w->om[i], om2 = w->om2[i];
-                double A = w->q[i] - w->g0[i] / om2;
-                double ai = A * w->cs[i] + w->sn[i] * (w->qd[i] + w->g0[i] / (dt * om2)) / om;
-                for (size_t l = 0; l < nr; l++) known[l] += w->D[l * nm + i] * ai;
+                const wt_sls_mode *q = &w->sm[i];
+                const wt_osc_step *os = &w->osc[i];
+                double yk = os->a11 * w->y[i] + os->a12 * w->yd[i] + os->b1a * w->g0[i];
+                double ydk = os->a21 * w->y[i] + os->a22 * w->yd[i] + os->b2a * w->g0[i];
+                double ak = q->cy * yk + q->cyd * ydk;
+                if (w->exact) {
+                    const wt_lag_step *ls = &w->lag3[i];
+                    ak += q->c3 * (ls->E * w->z3[i] + (ls->p1 - ls->p2 / dt) * w->g0[i]) + q->c4 * w->z4[i];
+                }
+                w->a[i] = ak;
+            }
+            for (size_t l = 0; l < nr; l++) {
+                const double *dl = w->D + l * nm, *ul = w->US + l * nr;
+                double acc = 0;
+                for (size_t i = 0; i < nm; i++) acc += dl[i] * w->a[i];
+                if (w->exact)
+                    for (size_t k = 0; k < nr; k++) acc += ul[k] * w->creep_b * Z4k[k];
+                known[l] = acc;
             }
             for (size_t k = 0; k < nr; k++) w->Pn[k] = 0;
             if (f.na) {
@@ -669,12 +758,12 @@ static wt_status march(work *w, wt_axisym_result *res, wt_progress *pg)
                 }
             }
             modal_force(w, w->Pn, w->g1);
-            advance(w, dt, w->g0, w->g1, 1);
+            advance(w, dt, w->g0, w->g1, w->P, w->Pn, 1);
             memcpy(w->P, w->Pn, nr * sizeof *w->P);
             memcpy(w->g0, w->g1, nm * sizeof *w->g0);
         }
         for (size_t i = 0; i < nm; i++)
-            if (!isfinite(w->q[i])) {
+            if (!isfinite(w->y[i]) || !isfinite(w->yd[i])) {
                 st = wt_error_set(err, WT_ESOLVER, "", "modal coordinate %zu not finite at t = %g s", i, t1);
                 goto done;
             }
@@ -687,6 +776,9 @@ done:
     free(act_prev);
     free(brk);
     free(gm);
+    free(Pm);
+    free(Kc);
+    free(Z4k);
     if (pg) pg->ode_steps += (long)nt;
     return st;
 }
@@ -706,11 +798,13 @@ wt_status wt_axisym_solve(const wt_axisym_spec *spec, wt_axisym_result **out, wt
     w.npts = (spec->map_nr > 0 && spec->map_nz > 0) ? (size_t)spec->map_nr * (size_t)spec->map_nz : 0;
     if (!spec->track) {
         w.h.n = spec->n_history;
-        w.h.t = spec->hist_t;
-        w.h.f = spec->hist_f;
-        if (!(w.h.cum = calloc(w.h.n, sizeof *w.h.cum))) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
-        for (size_t i = 1; i < w.h.n; i++)
-            w.h.cum[i] = w.h.cum[i - 1] + 0.5 * (w.h.f[i] + w.h.f[i - 1]) * (w.h.t[i] - w.h.t[i - 1]);
+        w.h.t = (double *)spec->hist_t; /* read only: the history functions take it const */
+        w.h.f = (double *)spec->hist_f;
+    } else if (!spec->centre_collocation) {
+        const wt_axisym_track *tk = spec->track;
+        if (!(w.prof_int = calloc(tk->n_profile, sizeof *w.prof_int))) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
+        for (size_t i = 1; i < tk->n_profile; i++)
+            w.prof_int[i] = w.prof_int[i - 1] + 0.5 * (tk->radius[i] + tk->radius[i - 1]) * (tk->zeta[i] - tk->zeta[i - 1]);
     }
     wt_axisym_result *res = calloc(1, sizeof *res);
     if (!res) {

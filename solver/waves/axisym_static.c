@@ -3,7 +3,8 @@
  *
  * The load is expanded in sin(k_m z), k_m = m pi / l (Eq. A9: f_m = 2 (cos k z1 - cos k z2) /
  * (k l) for a unit load on z1 <= z <= z2); for each m the radial solution (A5) is fixed by the
- * four surface conditions (A7) through a 4x4 system (A8) solved by LU with partial pivoting. The
+ * four surface conditions (A7) through a 4x4 system (A8) solved by LU with partial pivoting (a
+ * fixed outer surface replaces the outer tractions by u = w = 0). The
  * modified Bessel functions are exponentially scaled (see axisym_basis.c), so that wave numbers
  * up to thousands of half waves stay representable. Problem 2 (axial traction, Eq. A10) uses the
  * same radial functions with w_bar -> -w_bar.
@@ -21,7 +22,8 @@ wt_status wt_axisym_static_coef(const wt_axisym_geom *g, double kz, wt_axisym_pr
     if (!(kz > 0) || !isfinite(kz) || (pb != WT_AXISYM_RADIAL && pb != WT_AXISYM_AXIAL)) return WT_EINVAL;
     double m[4][4];
     axi_static_matrix(g, &L, kz, m);
-    /* rows: sigma_rr(ri), tau_rz(ri), sigma_rr(ro), tau_rz(ro), each divided by mu. Problem 1: a
+    /* rows: sigma_rr(ri), tau_rz(ri), sigma_rr(ro), tau_rz(ro), each divided by mu (the outer
+     * ones u_bar, w_bar for a fixed surface, zero as well). Problem 1: a
      * unit pressure, sigma_rr = -1 sin kz. Problem 2: a unit +z traction, tau_rz = -1 sin kz =
      * -tau_bar sin kz, so tau_bar = +1. */
     double b[4] = {0, 0, 0, 0};
@@ -93,8 +95,10 @@ double wt_axisym_lame_srr(const wt_axisym_geom *g, double u0, int generalized)
     /* u = A r + B / r. Plane strain (C8): sigma_rr = 2 (la + mu) A - 2 mu B / r^2. Zero axial
      * force: eps_zz = -2 la A / (la + 2 mu) makes sigma_zz = 0 everywhere, and sigma_rr =
      * 2 mu (3 la + 2 mu) / (la + 2 mu) A - 2 mu B / r^2. */
+    if (g->outer_fixed) generalized = 0; /* w(ro) = 0: no uniform axial strain */
     double cA = generalized ? 2 * mu * (3 * la + 2 * mu) / (la + 2 * mu) : 2 * (la + mu);
-    double BoverA = cA * ro * ro / (2 * mu); /* sigma_rr(ro) = 0 */
+    /* sigma_rr(ro) = 0, or u(ro) = 0 for a fixed outer surface */
+    double BoverA = g->outer_fixed ? -ro * ro : cA * ro * ro / (2 * mu);
     double A = u0 / (ri + BoverA / ri);
     return cA * A - 2 * mu * BoverA * A / (ri * ri);
 }

@@ -71,6 +71,16 @@ typedef enum wt_waves_outer {
 } wt_waves_outer;
 extern const char *const wt_waves_outer_names[];
 
+/* How the trajectory coupling turns the body's cross-section A(zeta) at distance zeta behind its
+ * tip into the radial displacement of the bore r_p (waves_axisym.c). */
+typedef enum wt_waves_wall {
+    WT_WALL_DISPLACED_VOLUME, /* u = A / (2 pi r_p): the tissue the body displaces crosses the bore
+                                 (the linearized volume flux 2 pi r_p u is the body's A) */
+    WT_WALL_NOSE_RADIUS,      /* u = sqrt(A / pi): the nose radius itself (seed appendix L) */
+    WT_WALL_COUNT
+} wt_waves_wall;
+extern const char *const wt_waves_wall_names[];
+
 typedef enum wt_waves_inhomogeneity {
     WT_INHOM_NONE,
     WT_INHOM_RADIAL,          /* stepwise annular segments (appendix M section 3) */
@@ -180,6 +190,7 @@ typedef struct wt_waves_spec {
      * copy of the spec before solving (waves_axisym.c). */
     int from_trajectory;
     double entry;
+    wt_waves_wall wall_motion; /* default WT_WALL_DISPLACED_VOLUME */
     const struct wt_axisym_track *track;
     double tolerance;           /* relative, in (0, 0.5) */
     double pressure_threshold;  /* Pa, for the volume above threshold */

@@ -1,6 +1,9 @@
 /* waves_axisym.c - the `axisymmetric` wave model: maps a wt_waves_spec onto the finite hollow
  * cylinder solver of axisym.h (seed section 2.3.2, appendices E, F, K, L) and its result onto a
- * wt_waves_out.
+ * wt_waves_out. The outer surface is free (seed Eq. 2-17b) or fixed (`outer`), the tissue
+ * elastic or the standard linear solid of `material.viscoelastic` (appendix K section 2b, the
+ * same object and methods as the plane models; frequencies_hz are then omega_R / 2 pi and
+ * info.modes carries the damping ratios).
  *
  * Load kinds: pressure -> problem 1 with a uniform traction; shear -> problem 2 likewise;
  * radial_velocity / radial_displacement -> problem 1 with the influence-coefficient method
@@ -65,19 +68,18 @@ wt_status wt_waves_axisym_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_
 {
     *out = NULL;
     wt_error *err = wt_progress_error(pg);
-    if (s->material.viscoelastic)
-        return wt_error_set(err, WT_EUNSUPPORTED, "/waves/material/viscoelastic",
-                            "the axisymmetric model is elastic only (viscoelastic damping is not implemented for it)");
-    if (s->outer != WT_OUTER_FREE)
-        return wt_error_set(err, WT_EUNSUPPORTED, "/waves/outer",
-                            "the axisymmetric model has a traction-free outer surface (seed Eq. 2-17b)");
     if (s->inhomogeneity != WT_INHOM_NONE)
         return wt_error_set(err, WT_EUNSUPPORTED, "/waves/inhomogeneity", "the axisymmetric model is homogeneous");
 
     wt_axisym_spec a;
     memset(&a, 0, sizeof a);
-    a.geom = (wt_axisym_geom){s->r_inner, s->r_outer, s->length, s->material.E, s->material.poisson,
-                              s->material.density};
+    a.geom = (wt_axisym_geom){.r_inner = s->r_inner, .r_outer = s->r_outer, .length = s->length,
+                              .E = s->material.E, .nu = s->material.poisson, .density = s->material.density,
+                              .outer_fixed = s->outer == WT_OUTER_FIXED};
+    a.viscoelastic = s->material.viscoelastic;
+    a.tau_sigma = s->material.tau_sigma;
+    a.tau_epsilon = s->material.tau_epsilon;
+    a.sls_method = s->material.sls_method;
     if (s->from_trajectory) {
         if (!s->track)
             return wt_error_set(err, WT_EINVAL, "/waves/source",
@@ -178,6 +180,7 @@ wt_status wt_waves_axisym_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_
         json_t *modes = json_pack("{s:i,s:i,s:i,s:b,s:o}", "axial", res->n_axial, "radial", res->n_radial,
                                   "static_terms", res->n_static, "converged", converged, "change",
                                   isfinite(change) ? json_real(change) : json_null());
+        if (modes && s->material.viscoelastic) json_object_set_new(modes, "damping_ratios", array_of(res->zeta, res->n_modes));
         json_t *rings = json_object();
         json_object_set_new(rings, "z1_m", array_of(res->ring_z1, res->n_rings));
         json_object_set_new(rings, "z2_m", array_of(res->ring_z2, res->n_rings));
@@ -221,6 +224,106 @@ wt_status wt_waves_axisym_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_
 
 #define NOSE_POINTS 65
 
+/* Area of the section of the closed, outward-oriented mesh m by the plane x = x0 (body frame):
+ * every triangle the plane cuts contributes the segment where it does, oriented counter-clockwise
+ * about +x (along e_x x n of the triangle's outward normal n), and the section's area is
+ * (1/2) sum (a x b) . e_x over the segments a -> b (exact for the polyhedron, any number of
+ * pieces or holes). A vertex on the plane counts as in front of it. */
+static double mesh_section_area(const wt_mesh *m, double x0)
+{
+    double area = 0;
+    for (size_t t = 0; t < m->n_triangles; t++) {
+        const double *p[3];
+        for (int i = 0; i < 3; i++) p[i] = m->vertices[m->triangles[t][i]];
+        int up[3], n_up = 0;
+        for (int i = 0; i < 3; i++) n_up += up[i] = p[i][0] >= x0;
+        if (n_up == 0 || n_up == 3) continue;
+        double q[2][3];
+        int nq = 0;
+        for (int i = 0; i < 3 && nq < 2; i++) {
+            const double *a = p[i], *b = p[(i + 1) % 3];
+            if (up[i] == up[(i + 1) % 3]) continue;
+            double s = (x0 - a[0]) / (b[0] - a[0]);
+            for (int c = 0; c < 3; c++) q[nq][c] = a[c] + s * (b[c] - a[c]);
+            nq++;
+        }
+        if (nq < 2) continue;
+        /* outward normal (unnormalised) and the orientation e_x x n = (0, -n_z, n_y) */
+        double e1[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
+        double e2[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
+        double ny = e1[2] * e2[0] - e1[0] * e2[2], nz = e1[0] * e2[1] - e1[1] * e2[0];
+        double dy = q[1][1] - q[0][1], dz = q[1][2] - q[0][2];
+        const double *a = q[0], *b = q[1];
+        if (dy * (-nz) + dz * ny < 0) {
+            a = q[1];
+            b = q[0];
+        }
+        area += 0.5 * (a[1] * b[2] - a[2] * b[1]);
+    }
+    return area;
+}
+
+/* The body's cross-section area A(zeta) (m2) at distance zeta (m) behind its foremost point along
+ * the body x axis, the line of flight at zero yaw (a cut cylinder flies tip first): np samples,
+ * A linear between them. Sphere: its front hemisphere (behind the equator the cavity stays
+ * open). Cylinder, disc: the flat face at once, over the length. Cut cylinder: the circular
+ * segment of the base circle left of the cut plane, up to the short side, then the circle.
+ * Mesh: the sections of the body's own surface between its extreme points along x (the support
+ * function). */
+static wt_status nose_profile(const wt_body *body, double *zeta, double *area, size_t *np, wt_error *err)
+{
+    const wt_body_spec *bs = wt_body_get_spec(body);
+    double R = 0.5 * bs->diameter;
+    switch (bs->shape) {
+    case WT_SHAPE_SPHERE:
+        *np = NOSE_POINTS;
+        for (size_t i = 0; i < *np; i++) {
+            zeta[i] = R * (double)i / (double)(*np - 1);
+            area[i] = M_PI * fmax(zeta[i] * (2 * R - zeta[i]), 0.0);
+        }
+        return WT_OK;
+    case WT_SHAPE_CYLINDER:
+    case WT_SHAPE_DISC:
+        *np = 2;
+        zeta[0] = 0;
+        zeta[1] = bs->length > 0 ? bs->length : R;
+        area[0] = area[1] = wt_body_presented_area(body);
+        return WT_OK;
+    case WT_SHAPE_CUT_CYLINDER: {
+        /* the cut plane x = short + (L - short)(y + a)/(2a): the section x = L - zeta holds the
+         * points of the base circle with y >= y0 = a - 2 a zeta / (L - short) */
+        double L = bs->length, sh = L - bs->diameter * tan(bs->cut_angle), cut = L - sh;
+        size_t n_cut = sh > 1e-12 * L ? NOSE_POINTS - 8 : NOSE_POINTS;
+        *np = NOSE_POINTS;
+        for (size_t i = 0; i < *np; i++) {
+            zeta[i] = i < n_cut ? cut * (double)i / (double)(n_cut - 1)
+                                : cut + (L - cut) * (double)(i - n_cut + 1) / (double)(*np - n_cut);
+            double y0 = fmax(R - 2 * R * zeta[i] / cut, -R), c = y0 / R;
+            area[i] = R * R * acos(fmin(fmax(c, -1.0), 1.0)) - y0 * sqrt(fmax(R * R - y0 * y0, 0.0));
+        }
+        return WT_OK;
+    }
+    case WT_SHAPE_MESH: {
+        const wt_mesh *m = bs->mesh;
+        wt_vec3 ex = wt_v3(1, 0, 0), mex = wt_v3(-1, 0, 0);
+        double xmax = wt_body_support(body, ex, NULL), xmin = -wt_body_support(body, mex, NULL), ext = xmax - xmin;
+        if (!m || !(ext > 0)) break;
+        *np = NOSE_POINTS;
+        for (size_t i = 0; i < *np; i++) {
+            zeta[i] = ext * (double)i / (double)(*np - 1);
+            /* the end planes touch the surface only: cut just inside */
+            double x = xmax - fmin(fmax(zeta[i], 1e-9 * ext), (1 - 1e-9) * ext);
+            area[i] = fmax(mesh_section_area(m, x), 0.0);
+        }
+        return WT_OK;
+    }
+    default:
+        break;
+    }
+    return wt_error_set(err, WT_EUNSUPPORTED, "/projectile/shape", "the trajectory coupling of the waves has no nose profile for a %s",
+                        (unsigned)bs->shape < WT_SHAPE_COUNT ? wt_shape_names[bs->shape] : "body of unknown shape");
+}
+
 wt_status wt_waves_run_trajectory(const wt_waves_spec *s, const wt_traj *tr, const wt_body *body, wt_progress *pg,
                                   json_t **section)
 {
@@ -229,26 +332,14 @@ wt_status wt_waves_run_trajectory(const wt_waves_spec *s, const wt_traj *tr, con
     if (!s->from_trajectory || s->model != WT_WAVES_AXISYMMETRIC)
         return wt_error_set(err, WT_EINVAL, "/waves/source", "the waves section does not take the trajectory");
     const wt_body_spec *bs = wt_body_get_spec(body);
-    double zeta[NOSE_POINTS], rad[NOSE_POINTS];
-    size_t np;
-    double R = 0.5 * bs->diameter;
-    if (bs->shape == WT_SHAPE_SPHERE) {
-        /* the front hemisphere pushes the wall out; behind the equator the cavity stays open */
-        np = NOSE_POINTS;
-        for (size_t i = 0; i < np; i++) {
-            zeta[i] = R * (double)i / (double)(np - 1);
-            rad[i] = sqrt(fmax(zeta[i] * (2 * R - zeta[i]), 0.0));
-        }
-    } else if (bs->shape == WT_SHAPE_CYLINDER || bs->shape == WT_SHAPE_DISC) {
-        /* a flat face: the wall is pushed to R at once and held along the body */
-        np = 2;
-        zeta[0] = 0;
-        zeta[1] = bs->length > 0 ? bs->length : R;
-        rad[0] = rad[1] = R;
-    } else {
-        return wt_error_set(err, WT_EUNSUPPORTED, "/projectile/shape",
-                            "the trajectory coupling of the waves knows the nose of a sphere, cylinder or disc, not a %s",
-                            wt_shape_names[bs->shape]);
+    double zeta[NOSE_POINTS], area[NOSE_POINTS], rad[NOSE_POINTS], amax = 0, umax = 0;
+    size_t np = 0;
+    wt_status st = nose_profile(body, zeta, area, &np, err);
+    if (st != WT_OK) return st;
+    for (size_t i = 0; i < np; i++) {
+        rad[i] = s->wall_motion == WT_WALL_NOSE_RADIUS ? sqrt(area[i] / M_PI) : area[i] / (2 * M_PI * s->r_inner);
+        amax = fmax(amax, area[i]);
+        umax = fmax(umax, rad[i]);
     }
     if (!tr || tr->n < 2)
         return wt_error_set(err, WT_EINVAL, "/waves/source", "the trajectory has no samples to drive the waves");
@@ -273,10 +364,12 @@ wt_status wt_waves_run_trajectory(const wt_waves_spec *s, const wt_traj *tr, con
     wt_axisym_track tk = {n, t, depth, np, zeta, rad, s->entry};
     wt_waves_spec copy = *s;
     copy.track = &tk;
-    wt_status st = wt_waves_run(&copy, pg, section);
+    st = wt_waves_run(&copy, pg, section);
     if (st == WT_OK) {
-        json_t *info = json_pack("{s:s,s:f,s:f,s:f,s:I}", "body", wt_shape_names[bs->shape], "nose_radius_m", R,
-                                 "entry_m", s->entry, "depth_at_end_m", depth[n - 1], "samples", (json_int_t)n);
+        json_t *info = json_pack("{s:s,s:s,s:f,s:f,s:f,s:f,s:f,s:I}", "body", wt_shape_names[bs->shape], "wall_motion",
+                                 wt_waves_wall_names[s->wall_motion], "nose_radius_m", sqrt(amax / M_PI),
+                                 "profile_length_m", zeta[np - 1], "max_wall_displacement_m", umax, "entry_m", s->entry,
+                                 "depth_at_end_m", depth[n - 1], "samples", (json_int_t)n);
         if (info) json_object_set_new(*section, "trajectory", info);
     }
     free(t);

@@ -19,6 +19,7 @@ const char *const wt_waves_model_names[] = {"plane_strain", "plane_stress", "pur
 const char *const wt_waves_load_kind_names[] = {"pressure", "radial_velocity", "radial_displacement", "shear",
                                                 "axial_velocity", "axial_displacement", "acceleration", NULL};
 const char *const wt_waves_outer_names[] = {"free", "fixed", NULL};
+const char *const wt_waves_wall_names[] = {"displaced_volume", "nose_radius", NULL};
 const char *const wt_sls_method_names[] = {"exact", "damped_modes", "damped_modes_eq34", NULL};
 
 /* Which load kinds each model accepts (bit i: wt_waves_load_kind i). */
@@ -490,7 +491,7 @@ wt_status wt_waves_spec_parse(wt_parser *p, json_t *section, json_t *res, wt_wav
     static const char *const keys[] = {"model", "r_inner", "r_outer", "length", "footprint", "outer", "material",
                                        "load", "stations", "duration", "samples", "modes", "tolerance",
                                        "pressure_threshold", "inhomogeneity", "viscosity", "rings", "ring_constraint",
-                                       "source", "entry", NULL};
+                                       "source", "entry", "wall_motion", NULL};
     *out = NULL;
     wt_status s = wt_parse_check_keys(p, section, keys);
     if (s != WT_OK) return s;
@@ -512,6 +513,12 @@ wt_status wt_waves_spec_parse(wt_parser *p, json_t *section, json_t *res, wt_wav
         s = wt_parser_fail(p, "entry", WT_ERANGE, "must lie within the cylinder, 0 <= entry < length = %.6g m", w->length);
     if (s == WT_OK && !w->from_trajectory && json_object_get(section, "entry"))
         s = wt_parser_fail(p, "entry", WT_EINVAL, "applies when the source is the trajectory");
+    int wall = WT_WALL_DISPLACED_VOLUME;
+    if (s == WT_OK && w->from_trajectory)
+        s = wt_parse_enum(p, section, "wall_motion", wt_waves_wall_names, WT_WALL_DISPLACED_VOLUME, &wall, res);
+    if (s == WT_OK && !w->from_trajectory && json_object_get(section, "wall_motion"))
+        s = wt_parser_fail(p, "wall_motion", WT_EINVAL, "applies when the source is the trajectory");
+    w->wall_motion = (wt_waves_wall)wall;
     if (s == WT_OK) s = wt_parse_enum(p, section, "outer", wt_waves_outer_names, WT_OUTER_FREE, &outer, res);
     w->outer = (wt_waves_outer)outer;
     if (s == WT_OK) s = parse_material(p, section, &w->material, res);

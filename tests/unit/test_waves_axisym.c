@@ -3,10 +3,15 @@
  * pure-shear limits; their completeness against finite elements is in val_waves_axisym), mode shapes (boundary conditions, orthogonality, norms), the static
  * solution (Navier residual, surface conditions, the long-footprint limit, the modal static
  * sum), the transient solver (exact Duhamel: independence of the step, quasi-static limit),
- * the influence method, the moving load, the trajectory coupling, the dispatcher and every
- * error path. */
+ * the influence method, the moving load, the trajectory coupling, viscoelastic tissue (the
+ * near-elastic limit, a single mode's decay and frequency by Prony's method against
+ * wt_sls_omega, creep to the relaxed static solution), the dispatcher and every error path. */
+#include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_multifit.h>
+#include <gsl/gsl_poly.h>
 #include <gsl/gsl_sf_bessel.h>
+#include <complex.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,7 +30,7 @@
 /* seed appendix E Table A-1 / appendix K Table I: 8.7e-5 lbf s2/in4 */
 #define RHO_TABLE (8.7e-5 * 4.4482216152605 / IN / (IN * IN * IN))
 
-static const wt_axisym_geom table_geom = {0.25 * IN, 3 * IN, 4 * IN, 4.5e4 * PSI, 0.48, RHO_TABLE};
+static const wt_axisym_geom table_geom = {0.25 * IN, 3 * IN, 4 * IN, 4.5e4 * PSI, 0.48, RHO_TABLE, 0};
 
 static void test_speeds(void)
 {
@@ -538,28 +543,203 @@ static void test_moving_and_track(void)
     double zend = 1.0 * IN + V * 200e-6;
     CHECK(fabs(a->ring_z1[0] - 1.0 * IN) < 1e-12 && fabs(a->ring_z2[15] - fmin(zend, s.geom.length)) < 1e-12,
           "rings cover the tract from the entry to the final depth");
-    int ok = 1;
+    /* A ring is within the body's reach from the instant the tip reaches its near edge until the
+     * body's end has passed its far edge; the body takes it once its profile averaged over the ring
+     * (quadrature here: 4000 midpoints of the linear interpolant, 0 ahead of the tip and R behind
+     * the equator) has caught up with where the ring is, and from then on the ring's average
+     * displacement is that average; traction free otherwise. */
+    int ok = 1, ok_cont = 1, ok_late = 1;
+    double worst_hold = 0;
     for (size_t k = 0; k < 16; k++) {
-        double zc = 0.5 * (a->ring_z1[k] + a->ring_z2[k]);
+        double z1 = a->ring_z1[k], z2 = a->ring_z2[k];
+        int touched = 0;
         for (size_t i = 0; i < a->n_t; i++) {
-            double zt = V * a->t[i] - (zc - 1.0 * IN);
-            int contact = zt >= 0 && zt <= R;
-            double want = 0; /* the profile is linear between its samples */
-            if (contact) {
-                int j = (int)fmin(floor(zt / (R / 32)), 31);
-                want = rad[j] + (rad[j + 1] - rad[j]) * (zt - zeta[j]) / (zeta[j + 1] - zeta[j]);
+            double za = V * a->t[i] - (z1 - 1.0 * IN), zb = V * a->t[i] - (z2 - 1.0 * IN);
+            int reach = za >= 0 && zb <= R;
+            if (fabs(za) < 1e-9 * R || fabs(zb - R) < 1e-9 * R) continue; /* on the edge of reach: rounding decides */
+            double avg = 0;
+            for (int q = 0; q < 4000; q++) {
+                double zt = za + (zb - za) * (q + 0.5) / 4000, v = 0;
+                if (zt >= R) v = rad[32];
+                else if (zt > 0) {
+                    int j = (int)fmin(floor(zt / (R / 32)), 31);
+                    v = rad[j] + (rad[j + 1] - rad[j]) * (zt - zeta[j]) / (zeta[j + 1] - zeta[j]);
+                }
+                avg += v / 4000;
             }
             double got = a->ring_target[k * a->n_t + i], load = a->ring_load[k * a->n_t + i];
-            if (contact && fabs(got - want) > 1e-9 * R) ok = 0;
-            if (!contact && load != 0) ok = 0;
-            if (contact && fabs(a->ring_drive[k * a->n_t + i] - got) > 1e-9 * R) ok = 0;
-
+            double drive = a->ring_drive[k * a->n_t + i], before = i ? a->ring_drive[k * a->n_t + i - 1] : 0.0;
+            int contact = reach && load != 0;
+            if (contact && !touched) {
+                touched = 1;
+                /* taken when the profile reaches the wall: no jump (within one step's motion) */
+                if (!(avg >= before - 1e-12 && avg - before < 0.05 * R)) ok_cont = 0;
+            }
+            if (touched && reach) {
+                if (fabs(got - avg) > 1e-5 * R) ok = 0;
+                worst_hold = fmax(worst_hold, fabs(drive - got));
+            } else if (load != 0)
+                ok = 0;
+            if (!touched && reach && avg > drive + 1e-9 * R && i + 1 < a->n_t) ok_late = 0; /* not taken when due */
         }
     }
-    CHECK(ok, "coupling: the wall follows the nose radius while in contact, traction free before and after");
+    CHECK(ok, "coupling: a ring in contact follows the body's profile averaged over it, traction free before and after");
+    CHECK(ok_cont, "coupling: a ring is taken when the profile reaches the wall: the prescribed displacement does not jump");
+    CHECK(ok_late, "coupling: and not later than that");
+    CHECK(worst_hold < 1e-9 * R, "coupling: the rings in contact hold the prescribed motion (%.1e m)", worst_hold);
     CHECK(a->volume_above > 0 && a->volume_above <= a->volume_total && a->peak_p_vs_r[0] > a->peak_p_vs_r[7],
           "peak-pressure map: %.3g m3 above 14 bar, peak falls with r (%.3g -> %.3g Pa)", a->volume_above,
           a->peak_p_vs_r[0], a->peak_p_vs_r[7]);
+    wt_axisym_result_free(a);
+}
+
+/* Prony's method: the p exponents s_j (1/s, complex) of x[n] = sum c_j exp(s_j n dt) from the
+ * samples x[0..n-1] by least-squares linear prediction (p <= 3); an estimate that knows nothing
+ * of the solver's modal equations. Returns 0 on success. */
+static int prony(const double *x, size_t n, double dt, int p, gsl_complex *s)
+{
+    size_t rows = n - (size_t)p;
+    gsl_matrix *A = gsl_matrix_alloc(rows, (size_t)p), *cov = gsl_matrix_alloc((size_t)p, (size_t)p);
+    gsl_vector *b = gsl_vector_alloc(rows), *a = gsl_vector_alloc((size_t)p);
+    gsl_multifit_linear_workspace *ws = gsl_multifit_linear_alloc(rows, (size_t)p);
+    for (size_t i = 0; i < rows; i++) {
+        for (int j = 0; j < p; j++) gsl_matrix_set(A, i, (size_t)j, x[i + (size_t)p - 1 - (size_t)j]);
+        gsl_vector_set(b, i, x[i + (size_t)p]);
+    }
+    double chi2, c[4], z[8];
+    int rc = gsl_multifit_linear(A, b, a, cov, &chi2, ws);
+    /* z^p - a_1 z^(p-1) - ... - a_p */
+    for (int j = 1; j <= p; j++) c[p - j] = -gsl_vector_get(a, (size_t)j - 1);
+    c[p] = 1;
+    gsl_poly_complex_workspace *pw = gsl_poly_complex_workspace_alloc((size_t)p + 1);
+    if (rc == 0) rc = gsl_poly_complex_solve(c, (size_t)p + 1, pw, z);
+    for (int j = 0; j < p && rc == 0; j++)
+        s[j] = gsl_complex_div_real(gsl_complex_log(gsl_complex_rect(z[2 * j], z[2 * j + 1])), dt);
+    gsl_poly_complex_workspace_free(pw);
+    gsl_multifit_linear_free(ws);
+    gsl_matrix_free(A);
+    gsl_matrix_free(cov);
+    gsl_vector_free(b);
+    gsl_vector_free(a);
+    return rc;
+}
+
+/* Viscoelastic tissue (appendix K section 2b): the standard linear solid on the finite cylinder. */
+static void test_viscoelastic(void)
+{
+    /* 1. tau_sigma -> tau_epsilon is the elastic solid: every method, traction and prescribed
+     * motion (influence method), differs from the elastic histories by O(tau_sigma/tau_epsilon - 1) */
+    static const double hv[] = {0, 2e-6, 1.0}, fv[] = {0, 1, 1};
+    const char *mname[] = {"exact", "damped modes", "damped modes (Eq. 34)"};
+    for (int drive = 0; drive < 2; drive++) {
+        wt_axisym_spec s = base_spec();
+        if (drive) {
+            s.drive = WT_AXISYM_DISPLACEMENT;
+            s.hist_t = hv;
+            s.hist_f = fv;
+            s.n_history = 3;
+            s.amplitude = 10.0;
+            s.history_is_velocity = 1;
+            s.n_rings = 4;
+        }
+        wt_axisym_result *el = NULL;
+        CHECK_STATUS(wt_axisym_solve(&s, &el, NULL), WT_OK, "elastic reference (%s)", drive ? "velocity" : "pressure");
+        for (int meth = 0; meth < 3; meth++) {
+            wt_axisym_spec v = s;
+            v.viscoelastic = 1;
+            v.tau_epsilon = 5e-6;
+            v.tau_sigma = 5e-6 * (1 + 1e-7);
+            v.sls_method = (wt_sls_method)meth;
+            wt_axisym_result *ve = NULL;
+            wt_progress pg;
+            wt_progress_init(&pg);
+            CHECK_STATUS(wt_axisym_solve(&v, &ve, &pg), WT_OK, "tau_sigma = tau_epsilon (1 + 1e-7), %s: %s", mname[meth],
+                         pg.err.message);
+            if (!ve || !el) continue;
+            double du = 0, ds = 0, pu = 0, ps = 0;
+            for (size_t i = 0; i < el->n_stations * el->n_t; i++) {
+                du = fmax(du, fabs(ve->u[i] - el->u[i]));
+                ds = fmax(ds, fmax(fabs(ve->srr[i] - el->srr[i]), fabs(ve->szz[i] - el->szz[i])));
+                pu = fmax(pu, fabs(el->u[i]));
+                ps = fmax(ps, fmax(fabs(el->srr[i]), fabs(el->szz[i])));
+            }
+            CHECK(du < 2e-6 * pu && ds < 2e-6 * ps, /* 20 x the perturbation */
+                  "%s, %s: the near-elastic solid reproduces the elastic histories (u %.1e, stress %.1e of the peak)",
+                  drive ? "prescribed velocity" : "pressure", mname[meth], du / pu, ds / ps);
+            wt_axisym_result_free(ve);
+        }
+        wt_axisym_result_free(el);
+    }
+
+    /* 2. one mode (m = 1, j = 1) after a pressure pulse: its decay and frequency, measured on the
+     * stress history by Prony's method, are those of wt_sls_omega; the exact method adds the
+     * relaxation root s3 = -1/tau_e + 2 omega_I */
+    wt_axisym_spec s = base_spec();
+    s.n_axial = 1;
+    s.n_radial = 1;
+    s.dt = 4e-6;
+    s.duration = 1.2e-3;
+    wt_axisym_result *el = NULL;
+    CHECK_STATUS(wt_axisym_solve(&s, &el, NULL), WT_OK, "single elastic mode");
+    double om0 = el ? 2 * M_PI * el->freq_hz[0] : 1;
+    wt_axisym_result_free(el);
+    const double te = 30e-6, ts = 60e-6;
+    double wr, wi;
+    CHECK_STATUS(wt_sls_omega(om0, ts, te, 0, &wr, &wi), WT_OK, "complex root of the mode");
+    for (int meth = 0; meth < 2; meth++) {
+        wt_axisym_spec v = s;
+        v.viscoelastic = 1;
+        v.tau_sigma = ts;
+        v.tau_epsilon = te;
+        v.sls_method = meth ? WT_SLS_DAMPED : WT_SLS_EXACT;
+        wt_axisym_result *a = NULL;
+        CHECK_STATUS(wt_axisym_solve(&v, &a, NULL), WT_OK, "single viscoelastic mode, %s", mname[meth]);
+        if (!a) continue;
+        CHECK_REL(2 * M_PI * a->freq_hz[0], wr, 1e-12, "%s: reported frequency omega_R / 2 pi = %.2f Hz", mname[meth],
+                  a->freq_hz[0]);
+        CHECK_REL(a->zeta[0], wi / hypot(wr, wi), 1e-12, "%s: reported damping ratio %.4f", mname[meth], a->zeta[0]);
+        size_t i0 = 15; /* t = 60 us: the pulse (0-40 us) is over */
+        int p = meth ? 2 : 3;
+        gsl_complex r[3];
+        int rc = prony(a->srr + a->n_t + i0, a->n_t - i0, v.dt, p, r);
+        double best_i = INFINITY, best_r = INFINITY, real_root = NAN;
+        for (int j = 0; j < p && rc == 0; j++) {
+            double re = GSL_REAL(r[j]), im = fabs(GSL_IMAG(r[j]));
+            if (im > 0.5 * wr) {
+                best_i = fmin(best_i, fabs(-re - wi) / wi);
+                best_r = fmin(best_r, fabs(im - wr) / wr);
+            } else {
+                real_root = re;
+            }
+        }
+        CHECK(rc == 0 && best_i < 1e-9 && best_r < 1e-10,
+              "%s: Prony on the free decay: omega_I = %.6g 1/s (%.1e), omega_R = %.6g rad/s (%.1e)", mname[meth], wi, best_i,
+              wr, best_r);
+        if (!meth)
+            CHECK_REL(real_root, -1 / te + 2 * wi, 1e-9, "exact: the relaxation root %.6g 1/s of the third-order modal equation",
+                      real_root);
+        wt_axisym_result_free(a);
+    }
+
+    /* 3. a slow ramp creeps to the relaxed static solution (beta(0) = 1) */
+    s = base_spec();
+    static const double hs[] = {0, 4e-3}, fs[] = {0, 1};
+    s.hist_t = hs;
+    s.hist_f = fs;
+    s.n_history = 2;
+    s.dt = 20e-6;
+    s.duration = 3.9e-3;
+    s.viscoelastic = 1;
+    s.tau_sigma = 10e-6;
+    s.tau_epsilon = 5e-6;
+    wt_axisym_result *a = NULL;
+    CHECK_STATUS(wt_axisym_solve(&s, &a, NULL), WT_OK, "viscoelastic slow ramp");
+    double st[6];
+    wt_axisym_static_field(&s.geom, WT_AXISYM_RADIAL, s.z_a, s.z_b, 400, s.st_r[1], s.st_z[1], st);
+    if (a) {
+        CHECK_REL(a->u[a->n_t + a->n_t - 1], 3.9 / 4.0 * 1e5 * st[0], 5e-3, "viscoelastic slow ramp: u -> relaxed static");
+        CHECK_REL(a->srr[a->n_t + a->n_t - 1], 3.9 / 4.0 * 1e5 * st[2], 5e-3, "viscoelastic slow ramp: sigma_rr -> static");
+    }
     wt_axisym_result_free(a);
 }
 
@@ -668,10 +848,42 @@ static void test_dispatch(void)
           "peak-pressure summary with the 14 bar default");
     wt_result_free(r);
     wt_case_free(c);
+    /* the same case with the standard linear solid and a fixed outer surface: the damped
+     * frequencies and the damping ratios of every mode are reported */
+    {
+        json_error_t je;
+        json_t *doc = json_loads(text, 0, &je), *wv = json_object_get(doc, "waves");
+        json_object_set_new(json_object_get(wv, "material"), "viscoelastic",
+                            json_pack("{s:s,s:s,s:s}", "tau_sigma", "20 us", "tau_epsilon", "10 us", "method", "damped_modes"));
+        json_object_set_new(wv, "outer", json_string("fixed"));
+        json_object_set_new(wv, "modes", json_pack("[i,i]", 6, 12));
+        wt_case *cv = NULL;
+        wt_error ev = {0};
+        CHECK_STATUS(wt_case_from_json(doc, &cv, &ev), WT_OK, "viscoelastic axisymmetric case parses: %s", ev.message);
+        wt_progress_init(&pg);
+        r = NULL;
+        CHECK_STATUS(cv ? wt_run(cv, &r, &pg) : WT_EINVAL, WT_OK, "viscoelastic axisymmetric case runs: %s", pg.err.message);
+        json_t *wr = r ? json_object_get(wt_result_json(r), "waves") : NULL, *md = json_object_get(wr, "modes");
+        json_t *zr = json_object_get(md, "damping_ratios"), *fr = json_object_get(wr, "frequencies_hz");
+        int zok = json_array_size(zr) == 72 && json_array_size(fr) == 72;
+        for (size_t i = 0; zok && i < 72; i++) {
+            double f = json_real_value(json_array_get(fr, i)), z = json_real_value(json_array_get(zr, i)), wr_, wi_;
+            /* the elastic frequency of the mode from its damped one: omega_o^2 = |omega|^2 / |beta(omega)| */
+            double complex om = 2 * M_PI * f / sqrt(1 - z * z) * (sqrt(1 - z * z) + I * z);
+            double complex beta = (1 + I * om * 20e-6) / (1 + I * om * 10e-6);
+            double om0 = sqrt(creal(om * om / beta));
+            zok = wt_sls_omega(om0, 20e-6, 10e-6, 0, &wr_, &wi_) == WT_OK && fabs(wr_ - creal(om)) < 1e-9 * wr_ &&
+                  fabs(wi_ - cimag(om)) < 1e-9 * wr_ && fabs(cimag(om * om / beta)) < 1e-9 * creal(om * om / beta);
+        }
+        CHECK(zok, "72 damped frequencies and damping ratios, each the complex root of omega^2 = omega_o^2 beta(omega)");
+        wt_result_free(r);
+        wt_case_free(cv);
+        json_decref(doc);
+    }
     const char *bad[][3] = {
         {"rings", "0", "/waves/rings"},
-        {"outer", "\"fixed\"", "/waves/outer"},
         {"samples", "1", "/waves/samples"},
+        {"wall_motion", "\"nose_radius\"", "/waves/wall_motion"}, /* an explicit source has no body */
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         json_error_t je;
@@ -735,8 +947,9 @@ static void test_trajectory_case(void)
     CHECK(json_object_get(wt_result_json(r), "penetration") != NULL, "the penetration section is still there");
     wt_result_free(r);
     wt_case_free(c);
-    /* the 1-DOF model flies spheres only; a flat-faced cylinder (3/6-DOF later) is driven through
-     * the same entry point, a cut cylinder has no nose profile here */
+    /* the 1-DOF model flies spheres only; the other shapes are driven through the same entry
+     * point by a synthetic trajectory: a flat-faced cylinder, a cut cylinder (wedge, tip first: its
+     * closed-form section), and a mesh of that cut cylinder's surface (sections of the mesh) */
     wt_traj trj;
     wt_traj_init(&trj);
     trj.start = wt_v3(0, 0, 0);
@@ -748,39 +961,96 @@ static void test_trajectory_case(void)
         smp.x = wt_v3(300.0 * smp.t, 0, 0);
         wt_traj_push(&trj, &smp);
     }
-    for (int shape = 0; shape < 2; shape++) {
+    double umax[3] = {0}, plen[3] = {0}, *u0[3] = {NULL};
+    size_t nu = 0;
+    wt_mesh *tess = NULL;
+    for (int shape = 0; shape < 3; shape++) {
         wt_body_spec bs;
         memset(&bs, 0, sizeof bs);
-        bs.shape = shape ? WT_SHAPE_CUT_CYLINDER : WT_SHAPE_CYLINDER;
+        bs.shape = shape == 0 ? WT_SHAPE_CYLINDER : WT_SHAPE_CUT_CYLINDER;
         bs.diameter = 0.25 * IN;
         bs.length = 0.25 * IN;
         bs.cut_angle = 0.5;
         bs.mass = NAN;
         bs.density = 8000;
         wt_body *body = NULL;
-        CHECK_STATUS(wt_body_create(&bs, &body, NULL), WT_OK, "%s body", shape ? "cut cylinder" : "cylinder");
+        if (shape == 2) { /* the cut cylinder's own surface, 512 segments, as a mesh body */
+            wt_body *cut = NULL;
+            wt_body_create(&bs, &cut, NULL);
+            CHECK_STATUS(wt_body_tessellate(cut, 512, &tess), WT_OK, "tessellated cut cylinder");
+            wt_body_free(cut);
+            bs.shape = WT_SHAPE_MESH;
+            bs.mesh = tess;
+        }
+        CHECK_STATUS(wt_body_create(&bs, &body, NULL), WT_OK, "%s body", wt_shape_names[bs.shape]);
         wt_case *cc = NULL;
         wt_case_from_json(doc, &cc, &e);
         json_t *sec = NULL;
         wt_progress_init(&pg);
         wt_status st = wt_waves_run_trajectory(cc->waves, &trj, body, &pg, &sec);
-        if (!shape)
-            CHECK(st == WT_OK && strcmp(json_string_value(json_object_get(json_object_get(sec, "trajectory"), "body")),
-                                        "cylinder") == 0,
-                  "a flat-faced cylinder drives the wall: %s", pg.err.message);
-        else
-            CHECK(st == WT_EUNSUPPORTED && strcmp(pg.err.path, "/projectile/shape") == 0,
-                  "a cut cylinder has no nose profile: %s", pg.err.message);
+        json_t *ti = json_object_get(sec, "trajectory");
+        CHECK(st == WT_OK && strcmp(json_string_value(json_object_get(ti, "body")), wt_shape_names[bs.shape]) == 0 &&
+                  strcmp(json_string_value(json_object_get(ti, "wall_motion")), "displaced_volume") == 0,
+              "a %s drives the wall: %s", wt_shape_names[bs.shape], pg.err.message);
+        umax[shape] = json_real_value(json_object_get(ti, "max_wall_displacement_m"));
+        plen[shape] = json_real_value(json_object_get(ti, "profile_length_m"));
+        json_t *ua = json_object_get(json_array_get(json_object_get(sec, "stations"), 0), "u_m");
+        nu = json_array_size(ua);
+        u0[shape] = calloc(nu ? nu : 1, sizeof(double));
+        for (size_t i = 0; i < nu; i++) u0[shape][i] = json_real_value(json_array_get(ua, i));
         json_decref(sec);
         wt_case_free(cc);
         wt_body_free(body);
     }
+    double rp = 0.125 * IN, a = 0.125 * IN;
+    {   /* the flat face with the seed's wall motion: the bore moves out to the body's radius */
+        wt_body_spec bs;
+        memset(&bs, 0, sizeof bs);
+        bs.shape = WT_SHAPE_CYLINDER;
+        bs.diameter = 0.25 * IN;
+        bs.length = 0.25 * IN;
+        bs.mass = NAN;
+        bs.density = 8000;
+        wt_body *body = NULL;
+        wt_body_create(&bs, &body, NULL);
+        json_t *dn = json_deep_copy(doc);
+        json_object_set_new(json_object_get(dn, "waves"), "wall_motion", json_string("nose_radius"));
+        wt_case *cc = NULL;
+        wt_case_from_json(dn, &cc, &e);
+        json_t *sec = NULL;
+        wt_progress_init(&pg);
+        wt_status st = cc && body ? wt_waves_run_trajectory(cc->waves, &trj, body, &pg, &sec) : WT_EINVAL;
+        json_t *ti = json_object_get(sec, "trajectory");
+        CHECK(st == WT_OK && strcmp(json_string_value(json_object_get(ti, "wall_motion")), "nose_radius") == 0,
+              "wall_motion nose_radius runs: %s", pg.err.message);
+        CHECK_REL(json_real_value(json_object_get(ti, "max_wall_displacement_m")), a, 1e-12,
+                  "nose_radius: the wall moves out by the body's radius a = sqrt(A / pi)");
+        json_decref(sec);
+        wt_case_free(cc);
+        json_decref(dn);
+        wt_body_free(body);
+    }
+    CHECK_REL(umax[0], a * a / (2 * rp), 1e-12, "flat face: the wall takes the body's whole section at once, a^2 / (2 r_p)");
+    CHECK_REL(umax[1], a * a / (2 * rp), 1e-12, "cut cylinder: the full section behind the cut, a^2 / (2 r_p)");
+    CHECK_REL(plen[1], 0.25 * IN, 1e-12, "cut cylinder: its profile runs along its length");
+    CHECK_REL(umax[2], umax[1], 2e-4, "mesh of the cut cylinder: the same largest section (%.6g m)", umax[2]);
+    CHECK_REL(plen[2], plen[1], 1e-6, "mesh of the cut cylinder: the same profile length (support function)");
+    double du = 0, upk = 0;
+    for (size_t i = 0; i < nu; i++) {
+        du = fmax(du, fabs(u0[2][i] - u0[1][i]));
+        upk = fmax(upk, fabs(u0[1][i]));
+    }
+    CHECK(upk > 0 && du < 2e-3 * upk, "mesh sections = closed-form wedge sections: wall histories agree to %.1e of the peak",
+          du / upk);
+    for (int i = 0; i < 3; i++) free(u0[i]);
+    wt_mesh_free(tess);
     wt_traj_clear(&trj);
     struct { const char *key, *value, *path; int delete_projectile; } bad[] = {
         {"load", "{\"kind\": \"pressure\", \"amplitude\": 1, \"history\": [[0, 1]]}", "/waves/load", 0},
         {"footprint", "[0.01, 0.02]", "/waves/footprint", 0},
         {"entry", "1.0", "/waves/entry", 0},
         {"source", "\"nowhere\"", "/waves/source", 0},
+        {"wall_motion", "\"piston\"", "/waves/wall_motion", 0},
         {NULL, NULL, "/waves", 1},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
@@ -822,6 +1092,7 @@ int main(void)
     test_transient();
     test_influence();
     test_moving_and_track();
+    test_viscoelastic();
     test_errors();
     test_dispatch();
     test_trajectory_case();

@@ -36,6 +36,20 @@ static void test_eval(void)
     CHECK_REL(wt_waves_history_eval(&jumpy, 8e-6), 0.7, 1e-14, "value at the last point");
     CHECK_ABS(wt_waves_history_eval(&jumpy, 8.000001e-6), 0, 0, "drop to zero after the last point");
     CHECK_REL(wt_waves_history_slope(&jumpy, 8e-6), 0.25e6, 1e-12, "slope at the last point from the left");
+    /* one-sided limits: they differ from the value at the jumps only */
+    CHECK_REL(wt_waves_history_limit(&jumpy, 3e-6, -1), 1.6, 1e-14, "limit from the left at the jump");
+    CHECK_REL(wt_waves_history_limit(&jumpy, 3e-6, +1), -0.4, 1e-14, "limit from the right at the jump");
+    CHECK_ABS(wt_waves_history_limit(&jumpy, 0.5e-6, -1), 0, 0, "left of the start: 0");
+    CHECK_REL(wt_waves_history_limit(&jumpy, 0.5e-6, +1), 0.8, 1e-14, "right of the start: the first value");
+    CHECK_REL(wt_waves_history_limit(&jumpy, 8e-6, -1), 0.7, 1e-14, "left of the end: the last value");
+    CHECK_ABS(wt_waves_history_limit(&jumpy, 8e-6, +1), 0, 0, "right of the end: 0");
+    int same = 1;
+    for (int i = 0; i <= 100; i++) {
+        double t = 0.1e-6 * i + 0.013e-6, v = wt_waves_history_eval(&jumpy, t);
+        same &= wt_waves_history_limit(&jumpy, t, -1) == v && wt_waves_history_limit(&jumpy, t, +1) == v &&
+                wt_waves_history_limit(&jumpy, t, 0) == v;
+    }
+    CHECK(same, "away from the jumps both limits are the value");
 }
 
 struct qp {

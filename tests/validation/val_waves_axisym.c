@@ -17,6 +17,10 @@
  *  F. The fall-off of the peak stresses with r beside the seed's r^-3/4 (appendix K).
  *  G. The trajectory coupling: a sphere's nose driving the wall, peak pressure against r and the
  *     tissue volume above 14 bar, with its convergence in the map grid.
+ *  H. Viscoelastic tissue (the standard linear solid, appendix K section 2b) and a fixed outer
+ *     surface: the modal solution (exact third-order modal equations) against the FE solution
+ *     integrating the constitutive law, convergence in the FE grid (A also checks the fixed-outer
+ *     roots against the radial FE eigenproblem).
  * --check runs reduced versions with stated tolerances; --doc DIR writes waves_axisym.md + SVG.
  */
 #include <gsl/gsl_errno.h>
@@ -35,7 +39,7 @@
 #define FPS 0.3048
 #define RHO_TABLE (8.7e-5 * 4.4482216152605 / IN / (IN * IN * IN)) /* 8.7e-5 lbf s2/in4 */
 
-static const wt_axisym_geom G = {0.25 * IN, 3 * IN, 4 * IN, 4.5e4 * PSI, 0.48, RHO_TABLE};
+static const wt_axisym_geom G = {0.25 * IN, 3 * IN, 4 * IN, 4.5e4 * PSI, 0.48, RHO_TABLE, 0};
 
 static double now(void)
 {
@@ -95,11 +99,25 @@ typedef struct load {
     const double *sr, *sz;
 } load;
 
-static hset run_modal(const load *L, int M, int J, int rings)
+/* The tissue and the outer surface of a run: NULL is the elastic cylinder of G, free outside. */
+typedef struct variant {
+    int outer_fixed, visco;
+    double tau_s, tau_e;  /* s */
+    wt_sls_method method; /* modal solver only: the FE solution integrates the constitutive law */
+} variant;
+
+static hset run_modal_v(const load *L, int M, int J, int rings, const variant *v)
 {
     wt_axisym_spec s;
     memset(&s, 0, sizeof s);
     s.geom = G;
+    if (v) {
+        s.geom.outer_fixed = v->outer_fixed;
+        s.viscoelastic = v->visco;
+        s.tau_sigma = v->tau_s;
+        s.tau_epsilon = v->tau_e;
+        s.sls_method = v->method;
+    }
     s.problem = L->problem;
     s.drive = L->prescribed ? WT_AXISYM_DISPLACEMENT : WT_AXISYM_TRACTION;
     s.z_a = L->z_a;
@@ -135,12 +153,15 @@ static hset run_modal(const load *L, int M, int J, int rings)
     return h;
 }
 
+static hset run_modal(const load *L, int M, int J, int rings) { return run_modal_v(L, M, J, rings, NULL); }
+
 /* N elements per inch: the footprint edges (1.5, 2.5 in; 0.1, 1.6 in) fall on grid lines */
-static hset run_fe(const load *L, int N)
+static hset run_fe_v(const load *L, int N, const variant *v)
 {
     fe_axi_spec s = {G.r_inner, G.r_outer, G.length, G.E, G.nu, G.density, L->problem, L->prescribed, L->z_a, L->z_b,
                      L->n, L->t, L->f, L->amplitude, L->velocity, L->v_p, (int)lround(2.75 * N), 4 * N, L->dt,
-                     L->duration, 0, L->ns, L->sr, L->sz};
+                     L->duration, 0, L->ns, L->sr, L->sz, v ? v->outer_fixed : 0, v ? v->visco : 0,
+                     v ? v->tau_s : 0, v ? v->tau_e : 0};
     hset h;
     memset(&h, 0, sizeof h);
     double t0 = now();
@@ -155,6 +176,8 @@ static hset run_fe(const load *L, int N)
     memcpy(h.q, q, sizeof q);
     return h;
 }
+
+static hset run_fe(const load *L, int N) { return run_fe_v(L, N, NULL); }
 
 /* ---- A. eigenfrequencies ----------------------------------------------------------------------- */
 
@@ -210,6 +233,36 @@ static void section_roots(vdoc *d)
     CHECK(worst < 2e-6, "A: m <= 40, %d roots each: Bessel roots = radial FE eigenfrequencies to %.1e", J, worst);
     CHECK(all_count, "A: FE eigenvalue counts equal the root counts (no root missed)");
     CHECK(all_conv, "A: FE eigenvalues converge to the roots from above");
+    /* a fixed outer surface (u = w = 0 at r_o): the same comparison for a few wave numbers */
+    vdoc_printf(d, "\nFixed outer surface (u = w = 0 at r_o), the same comparison:\n\n| m | f_1 (Hz) | f_%d (Hz) | max rel "
+                   "diff Bessel - FE(64) | FE(32) -> FE(64) converging from above | FE count |\n|---|---|---|---|---|---|\n",
+                J);
+    wt_axisym_geom gf = G;
+    gf.outer_fixed = 1;
+    double worst_f = 0;
+    int count_f = 1, conv_f = 1;
+    const int ms_f[] = {1, 13, 40};
+    for (int i = 0; i < 3; i++) {
+        double k = ms_f[i] * M_PI / G.length, om[32], fe1[64], fe2[64];
+        if (wt_axisym_roots(&gf, k, J + 1, 0, om, NULL, NULL) != WT_OK) exit(1);
+        fe_axi_radial_eigen_bc(G.r_inner, G.r_outer, G.E, G.nu, G.density, k, 32, 64, 1, fe1);
+        fe_axi_radial_eigen_bc(G.r_inner, G.r_outer, G.E, G.nu, G.density, k, 64, 64, 1, fe2);
+        double w = 0;
+        int conv = 1, count = 0;
+        for (int j = 0; j < J + 1; j++) {
+            w = fmax(w, fabs(om[j] - fe2[j]) / om[j]);
+            conv &= fe1[j] >= fe2[j] * (1 - 1e-12) && fe2[j] >= om[j] * (1 - 1e-11);
+        }
+        for (int j = 0; j < 64; j++) count += fe2[j] < 0.5 * (om[J - 1] + om[J]);
+        worst_f = fmax(worst_f, w);
+        count_f &= count == J;
+        conv_f &= conv;
+        vdoc_printf(d, "| %d | %.2f | %.1f | %.1e | %s | %d |\n", ms_f[i], om[0] / (2 * M_PI), om[J - 1] / (2 * M_PI), w,
+                    conv ? "yes" : "no", count);
+    }
+    CHECK(worst_f < 2e-6 && count_f && conv_f,
+          "A: fixed outer surface, m = 1, 13, 40: roots = radial FE eigenfrequencies to %.1e, none missed, FE from above",
+          worst_f);
     vdoc_printf(d, "\nLargest relative difference for m <= 40: %.1e (FE discretisation: it falls with the mesh; at "
                    "m = 60, 80 the two surface waves, confined within ~0.3 mm of the surfaces, need a finer FE mesh "
                    "than 64 elements, hence the larger difference there). For m = 800 the "
@@ -794,6 +847,119 @@ static void section_coupling(vdoc *d)
                 M_PI * (g.r_outer * g.r_outer - g.r_inner * g.r_inner) * g.length * 1e6, front * 100, v_causal * 1e6);
 }
 
+/* ---- H. viscoelastic tissue and a fixed outer surface against FE ------------------------------ */
+
+static void section_viscoelastic(vdoc *d)
+{
+    const double te = 5e-6, ts = 10e-6;
+    load Lp = {1, 0, 0, 4, TRAP_T, TRAP_F, 1e5, 0, 1.5 * IN, 2.5 * IN, 100e-6, 0.1e-6, 5, SR5, SZ5};
+    load Lv = {1, 1, 1, 4, VEL_T, VEL_F, 10.0, 0, 1.5 * IN, 2.5 * IN, 100e-6, 0.1e-6, 5, SR5, SZ5};
+    const variant v_sls = {0, 1, ts, te, WT_SLS_EXACT}, v_fix = {1, 0, 0, 0, WT_SLS_EXACT},
+                  v_fix_sls = {1, 1, ts, te, WT_SLS_EXACT};
+    /* J: radial modes (check, doc); the stress of the damped pressure pulse needs 160 for 1 %% */
+    struct { const char *name; const load *L; const variant *v; int rings, J[2]; } cases[] = {
+        {"pressure, standard linear solid", &Lp, &v_sls, 1, {160, 320}},
+        {"radial velocity (16 rings), standard linear solid", &Lv, &v_sls, 16, {80, 160}},
+        {"pressure, elastic, fixed outer surface", &Lp, &v_fix, 1, {80, 160}},
+        {"pressure, standard linear solid, fixed outer surface", &Lp, &v_fix_sls, 1, {80, 160}},
+    };
+    int nc = d->md ? 4 : 3, M = 40;
+    int Ns_doc[] = {20, 40, 80}, Ns_chk[] = {20, 40}, nN = d->md ? 3 : 2;
+    const int *Ns = d->md ? Ns_doc : Ns_chk;
+    double wr, wi;
+    static double pt[1001], pm[1001], pf[1001], pe[1001], pd[1001]; /* the plot (--doc) */
+    size_t np = 0;
+    wt_sls_omega(2 * M_PI * 20e3, ts, te, 0, &wr, &wi);
+    vdoc_printf(d, "### H. Viscoelastic tissue (appendix K section 2b) and a fixed outer surface against finite elements\n\n"
+                   "The standard linear solid sigma (1 + tau_e d/dt) = E (1 + tau_s d/dt) eps on the whole elastic tensor "
+                   "(nu fixed, E the relaxed modulus), tau_s = %.0f us, tau_e = %.0f us (a 20 kHz mode decays with "
+                   "damping ratio %.3f). The modal solver uses the exact third-order modal equations (complex root, "
+                   "relaxation root, creeping static part: `solver/waves/waves_sls.c`); the FE solution of C and D "
+                   "integrates the constitutive law itself, one internal variable per degree of freedom "
+                   "(xi' = (u - xi) / tau_e, exact for u linear over a step; stiffness acting on (tau_s/tau_e) u - "
+                   "(tau_s/tau_e - 1) xi), so it knows nothing of modes or complex roots. A fixed outer surface "
+                   "(u = w = 0 at r_o) replaces the traction-free one in the modal matrix, the static series and the "
+                   "modal norm, and fixes the outer FE nodes. Loads and stations of C (pressure) and D (velocity, ring "
+                   "averages); modal %d x J; errors as in C. `vs elastic` is the difference between the modal "
+                   "histories and those of the elastic, free cylinder (what the variant changes), `damped modes` the "
+                   "error of the seed's damped-oscillator modes (Eq. 26-30, relaxed static part) against FE.\n\n"
+                   "| case | modes | vs elastic: u | stress | N (elements/in) | FE vs modal: u | stress | damped modes vs FE: u | "
+                   "stress | modal time (s) | FE time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+                ts * 1e6, te * 1e6, wi / hypot(wr, wi), M);
+    for (int c = 0; c < nc; c++) {
+        int J = cases[c].J[d->md ? 1 : 0];
+        hset m = run_modal_v(cases[c].L, M, J, cases[c].rings, cases[c].v);
+        hset el = run_modal_v(cases[c].L, M, J, cases[c].rings, NULL);
+        hset dm = {0};
+        if (cases[c].v->visco && d->md) { /* documentation only */
+            variant vd = *cases[c].v;
+            vd.method = WT_SLS_DAMPED;
+            dm = run_modal_v(cases[c].L, M, J, cases[c].rings, &vd);
+        }
+        double xu, xs, err_s[3] = {0}, err_u[3] = {0};
+        herr(&el, &m, INT5, &xu, &xs);
+        for (int i = 0; i < nN; i++) {
+            hset f = run_fe_v(cases[c].L, Ns[i], cases[c].v);
+            double du = NAN, ds = NAN;
+            herr(&f, &m, INT5, &err_u[i], &err_s[i]);
+            if (dm.mr) herr(&dm, &f, INT5, &du, &ds);
+            if (i == 0)
+                vdoc_printf(d, "| %s | %d x %d | %.3f | %.3f |", cases[c].name, M, J, xu, xs);
+            else
+                vdoc_printf(d, "| | | | |");
+            char dmu[32] = "-", dms[32] = "-";
+            if (dm.mr) {
+                snprintf(dmu, sizeof dmu, "%.4f", du);
+                snprintf(dms, sizeof dms, "%.4f", ds);
+            }
+            vdoc_printf(d, " %d | %.4f | %.4f | %s | %s | %.2f | %.2f |\n", Ns[i], err_u[i], err_s[i], dmu, dms, m.seconds,
+                        f.seconds);
+            hset_free(&f);
+        }
+        int last = nN - 1;
+        /* tolerances: those of C (pressure) and D (velocity) for the elastic cylinder */
+        double tol_u = cases[c].L->prescribed ? 0.2 : (d->md ? 0.006 : 0.015), tol_s = cases[c].L->prescribed ? 0.12 : 0.06;
+        /* prescribed motion: the ring discretisation (D) bounds the agreement, the FE error still falls */
+        double conv = cases[c].L->prescribed ? 1.0 : 0.7, sep = cases[c].L->prescribed ? 2.0 : 4.0;
+        CHECK(err_s[1] < conv * err_s[0], "H: %s: FE converges to the modal solution (stress %.4f -> %.4f, factor < %.1f)",
+              cases[c].name, err_s[0], err_s[1], conv);
+        CHECK(err_u[last] < tol_u && err_s[last] < tol_s,
+              "H: %s: modal %dx%d and FE N=%d agree: displacement %.4f (tol %.3f), stress %.4f (tol %.3f)", cases[c].name, M, J,
+              Ns[last], err_u[last], tol_u, err_s[last], tol_s);
+        CHECK(xs > sep * err_s[last] && xu > sep * err_u[last],
+              "H: %s: the variant changes the histories (u %.3f, stress %.3f) over %.0f x more than the two solutions differ",
+              cases[c].name, xu, xs, sep);
+        if (d->md && c == 0) { /* the plot below the table */
+            hset f = run_fe_v(cases[c].L, Ns[last], cases[c].v);
+            np = m.nt < 1001 ? m.nt : 1001;
+            for (size_t i = 0; i < np; i++) {
+                pt[i] = m.mr->t[i] * 1e6;
+                pm[i] = m.q[2][1 * m.nt + i];
+                pf[i] = f.q[2][1 * f.nt + i];
+                pe[i] = el.q[2][1 * el.nt + i];
+                pd[i] = dm.q[2][1 * dm.nt + i];
+            }
+            hset_free(&f);
+        }
+        hset_free(&m);
+        hset_free(&el);
+        hset_free(&dm);
+    }
+    vdoc_printf(d, "\nThe FE error falls with the grid toward the modal solution for every variant, as for the "
+                   "elastic cylinder in C and D, until it meets the modal truncation (J = 160 for the last row) or, "
+                   "with the velocity prescribed, the ring discretisation (D). The seed's damped modes (Eq. 26-30) "
+                   "keep the relaxed static displacement and leave out the relaxation root: with tau_s / tau_e = 2 "
+                   "the tissue is twice as stiff at the pulse's frequencies as that static part assumes, so their "
+                   "displacement error (about 47 %% of the peak for the pressure pulse) and stress error do not fall "
+                   "with the FE grid; the exact modal equations are the default (`method` `exact`).\n\n");
+    if (d->md && np) {
+        vplot_series sr[4] = {{pt, pm, (int)np, 0, 1, "SLS, modal (exact)"}, {pt, pf, (int)np, 0, 3, "SLS, FE"},
+                              {pt, pd, (int)np, 0, 9, "SLS, damped modes"}, {pt, pe, (int)np, 0, 2, "elastic, modal"}};
+        vdoc_plot(d, "waves-axisym-sls.svg", "sigma_rr at r = 2 r_p, z = 2 in: standard linear solid, 1 bar trapezoid",
+                  "t (us)", "sigma_rr (Pa)", sr, 4);
+    }
+}
+
 int main(int argc, char **argv)
 {
     gsl_set_error_handler_off();
@@ -805,5 +971,6 @@ int main(int argc, char **argv)
     section_influence(&d);
     section_falloff(&d);
     section_coupling(&d);
+    section_viscoelastic(&d);
     return vdoc_close(&d);
 }

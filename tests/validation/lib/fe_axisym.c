@@ -5,7 +5,11 @@
  * column; mass is lumped by rows; the stable step is bounded by the largest element
  * eigenvalue (which bounds the assembled one), integration by central differences.
  * Station displacements are bilinear in the nodal values, stresses bilinear in the
- * element-centre stresses (second order at interior nodes).
+ * element-centre stresses (second order at interior nodes). The standard linear solid acts on
+ * the whole elastic tensor with nu fixed, so its internal force is K (r u - (r - 1) xi) with r =
+ * tau_s/tau_e and xi the lag of the nodal displacements (the strains are linear in them): the
+ * full constitutive law, at the cost of one more vector; the stable step uses the unrelaxed
+ * (instantaneous) modulus r E.
  */
 #include "fe_axisym.h"
 
@@ -210,11 +214,15 @@ int fe_axi_solve(const fe_axi_spec *s, fe_axi_result **out)
     f.m = calloc((size_t)nnode, sizeof(double));
     double *u = calloc((size_t)ndof, sizeof(double)), *v = calloc((size_t)ndof, sizeof(double));
     double *fi = calloc((size_t)ndof, sizeof(double)), *fext = calloc((size_t)ndof, sizeof(double));
+    double *xi = calloc((size_t)ndof, sizeof(double)), *uprev = calloc((size_t)ndof, sizeof(double));
+    double *ue = calloc((size_t)ndof, sizeof(double));
     char *fixed = calloc((size_t)ndof, 1);
     double *pz = calloc((size_t)(s->nz + 1), sizeof(double)); /* footprint nodal weights at r_inner */
     fe_axi_result *res = calloc(1, sizeof *res);
     int rc = -1;
-    if (!h.cum || !f.Ke || !f.m || !u || !v || !fi || !fext || !fixed || !pz || !res) goto done;
+    if (!h.cum || !f.Ke || !f.m || !u || !v || !fi || !fext || !fixed || !pz || !res || !xi || !uprev || !ue) goto done;
+    if (s->visco && !(s->tau_e > 0 && s->tau_s > s->tau_e)) goto done;
+    const double ratio = s->visco ? s->tau_s / s->tau_e : 1.0;
     for (size_t i = 1; i < h.n; i++) h.cum[i] = h.cum[i - 1] + 0.5 * (h.f[i] + h.f[i - 1]) * (h.t[i] - h.t[i - 1]);
     double lmax = 0;
     for (int i = 0; i < s->nr; i++) {
@@ -228,9 +236,14 @@ int fe_axi_solve(const fe_axi_spec *s, fe_axi_result **out)
         }
     }
     double cfl = s->cfl > 0 ? s->cfl : 0.9;
-    double dt_stab = cfl * 2 / sqrt(lmax);
+    double dt_stab = cfl * 2 / sqrt(ratio * lmax);
     long sub = (long)ceil(s->dt_out / dt_stab);
     double dt = s->dt_out / sub;
+    /* xi_n+1 = ax xi_n + bx u_n + cx u_n+1: the lag xi' = (u - xi) / tau_e for u linear over a step */
+    double ax = s->visco ? exp(-dt / s->tau_e) : 0.0;
+    double cx = s->visco ? 1 - s->tau_e * (1 - ax) / dt : 0.0, bx = s->visco ? (1 - ax) - cx : 0.0;
+    if (s->outer_fixed)
+        for (int j = 0; j <= s->nz; j++) fixed[2 * (j * nn + s->nr)] = fixed[2 * (j * nn + s->nr) + 1] = 1;
     /* end conditions */
     for (int i = 0; i < nn; i++) {
         int comp = s->problem == 1 ? 0 : 1;
@@ -279,12 +292,24 @@ int fe_axi_solve(const fe_axi_spec *s, fe_axi_result **out)
                 u[dof] = s->amplitude * up;
             }
         }
+        /* the displacement the stiffness sees: r u - (r - 1) xi (u itself when elastic) */
+        if (s->visco) {
+            for (int d = 0; d < ndof; d++) {
+                xi[d] = n ? ax * xi[d] + bx * uprev[d] + cx * u[d] : 0.0; /* at rest before t = 0 */
+                uprev[d] = u[d];
+                ue[d] = ratio * u[d] - (ratio - 1) * xi[d];
+            }
+        } else {
+            memcpy(ue, u, (size_t)ndof * sizeof(double));
+        }
         if (n % sub == 0) {
             size_t k = (size_t)(n / sub);
             res->t[k] = t;
             for (size_t st = 0; st < ns; st++) {
-                double o[6];
+                double o[6], oe[6];
                 station_values(&f, u, s->st_r[st], s->st_z[st], o);
+                station_values(&f, ue, s->st_r[st], s->st_z[st], oe);
+                for (int q = 2; q < 6; q++) o[q] = oe[q];
                 res->u[st * nt + k] = o[0]; res->w[st * nt + k] = o[1];
                 res->srr[st * nt + k] = o[2]; res->stt[st * nt + k] = o[3];
                 res->szz[st * nt + k] = o[4]; res->trz[st * nt + k] = o[5];
@@ -297,14 +322,14 @@ int fe_axi_solve(const fe_axi_spec *s, fe_axi_result **out)
             for (int i = 0; i < s->nr; i++) {
                 const double *K = f.Ke + (size_t)i * 64;
                 int nodes[4] = {j * nn + i, j * nn + i + 1, (j + 1) * nn + i + 1, (j + 1) * nn + i};
-                double ue[8], fe8[8];
+                double u8[8], fe8[8];
                 for (int a = 0; a < 4; a++) {
-                    ue[2 * a] = u[2 * nodes[a]];
-                    ue[2 * a + 1] = u[2 * nodes[a] + 1];
+                    u8[2 * a] = ue[2 * nodes[a]];
+                    u8[2 * a + 1] = ue[2 * nodes[a] + 1];
                 }
                 for (int a = 0; a < 8; a++) {
                     double acc = 0;
-                    for (int b = 0; b < 8; b++) acc += K[a * 8 + b] * ue[b];
+                    for (int b = 0; b < 8; b++) acc += K[a * 8 + b] * u8[b];
                     fe8[a] = acc;
                 }
                 for (int a = 0; a < 4; a++) {
@@ -332,6 +357,7 @@ int fe_axi_solve(const fe_axi_spec *s, fe_axi_result **out)
     rc = 0;
 done:
     free(h.cum); free(f.Ke); free(f.m); free(u); free(v); free(fi); free(fext); free(fixed); free(pz);
+    free(xi); free(uprev); free(ue);
     if (rc == 0)
         *out = res;
     else
@@ -341,6 +367,12 @@ done:
 
 int fe_axi_radial_eigen(double r_inner, double r_outer, double E, double nu, double density, double k, int ne,
                         int n, double *ev)
+{
+    return fe_axi_radial_eigen_bc(r_inner, r_outer, E, nu, density, k, ne, n, 0, ev);
+}
+
+int fe_axi_radial_eigen_bc(double r_inner, double r_outer, double E, double nu, double density, double k, int ne,
+                           int n, int outer_fixed, double *ev)
 {
     enum { P = 4, NG = 8 };
     const int nd = 2 * (ne * P + 1);
@@ -395,6 +427,17 @@ int fe_axi_radial_eigen(double r_inner, double r_outer, double E, double nu, dou
                     *gsl_matrix_ptr(M, (size_t)idx[2 * a], (size_t)idx[2 * b]) += sum;
                     *gsl_matrix_ptr(M, (size_t)idx[2 * a + 1], (size_t)idx[2 * b + 1]) += sum;
                 }
+        }
+    if (outer_fixed) /* u = w = 0 at r_outer: decouple the last node's dofs far above the band */
+        for (int dd = nd - 2; dd < nd; dd++) {
+            for (int j = 0; j < nd; j++) {
+                gsl_matrix_set(K, (size_t)dd, (size_t)j, 0);
+                gsl_matrix_set(K, (size_t)j, (size_t)dd, 0);
+                gsl_matrix_set(M, (size_t)dd, (size_t)j, 0);
+                gsl_matrix_set(M, (size_t)j, (size_t)dd, 0);
+            }
+            gsl_matrix_set(K, (size_t)dd, (size_t)dd, 1e30);
+            gsl_matrix_set(M, (size_t)dd, (size_t)dd, 1.0);
         }
     if (gsl_eigen_gensymm(K, M, val, ws) != 0) goto done;
     gsl_sort_vector(val);

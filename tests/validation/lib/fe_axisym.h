@@ -3,7 +3,10 @@
  * integration of the volumetric part against locking at nu = 0.48, row-sum lumped mass) with
  * explicit central differences. It shares nothing with solver/waves/axisym*.c but the problem
  * statement: the same cylinder, end conditions (problem 1: u = 0, natural sigma_zz = 0; problem
- * 2: w = 0, natural tau_rz = 0), free outer surface, and a load on the footprint of the inner
+ * 2: w = 0, natural tau_rz = 0), a free or fixed outer surface, elastic tissue or the standard
+ * linear solid of appendix K Eq. (33) as a constitutive law integrated in time (not modal
+ * damping: sigma = C_o [(tau_s/tau_e) eps - (tau_s/tau_e - 1) xi], xi' = (eps - xi)/tau_e, exact
+ * for strains linear over a step, the same as tests/lib/fe_radial.c), and a load on the footprint of the inner
  * surface that is either a uniform traction or a prescribed displacement of the footprint nodes
  * (the exact mixed condition the influence method approximates), optionally switched on at
  * t = z / v_p (appendix L, Eq. 11). Also a radial finite-element eigenproblem, the independent
@@ -29,6 +32,9 @@ typedef struct fe_axi_spec {
     double cfl;           /* fraction of the stable step (0: 0.9) */
     size_t n_stations;
     const double *st_r, *st_z;
+    int outer_fixed;      /* 1: u = w = 0 on r = r_outer */
+    int visco;            /* 1: standard linear solid, E the relaxed modulus */
+    double tau_s, tau_e;  /* s, tau_s > tau_e > 0 */
 } fe_axi_spec;
 
 typedef struct fe_axi_result {
@@ -50,5 +56,8 @@ void fe_axi_result_free(fe_axi_result *r);
  * bounds of the exact ones, Rayleigh-Ritz) into ev. 0 on success, -1 on failure. */
 int fe_axi_radial_eigen(double r_inner, double r_outer, double E, double nu, double density, double k, int ne,
                         int n, double *ev);
+/* The same with the outer surface fixed (u = w = 0 at r_outer) when outer_fixed is 1. */
+int fe_axi_radial_eigen_bc(double r_inner, double r_outer, double E, double nu, double density, double k, int ne,
+                           int n, int outer_fixed, double *ev);
 
 #endif
