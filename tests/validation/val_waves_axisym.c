@@ -783,8 +783,10 @@ static void section_coupling(vdoc *d)
     vdoc_printf(d, "### G. Trajectory coupling: a sphere's nose driving the wall\n\n"
                    "A 0.25 in sphere at a constant 330 ft/s along the axis of a cylinder of r_o = 6 in, l = 4 in, "
                    "entering at z = 0; the wall (r_p = R) follows the front hemisphere, u(r_p, z, t) = R(zeta), zeta = "
-                   "depth(t) - z, and is free before the tip arrives and after the equator has passed. 60 us (the "
-                   "outer surface sends nothing back in that time), 16 rings over the tract, the peak over the samples "
+                   "depth(t) - z (the seed's appendix-L wall motion, `wall_motion: nose_radius`), as a unilateral "
+                   "contact on 16 ring averages over the tract: a ring is taken once the profile averaged over it has "
+                   "caught up with the wall there (the prescribed motion never jumps) and is free before that and after "
+                   "the equator has passed. 60 us (the outer surface sends nothing back in that time), the peak over the samples "
                    "of the pressure -(trace sigma)/3 on cells geometric in r and uniform in z, and the tissue volume "
                    "whose peak pressure exceeds 14 bar.\n\n| modes | map grid (r x z) | volume above 14 bar (cm3) | "
                    "peak p, first cell (bar) | fall-off exponent (r_p..4 r_p) | time (s) |\n|---|---|---|---|---|---|\n");
@@ -840,11 +842,13 @@ static void section_coupling(vdoc *d)
     vdoc_printf(d, "\nThe cylinder holds %.0f cm3; the dilatational front reaches %.1f cm in 60 us, a capsule of %.0f cm3 "
                    "around the tract. The wall displacement equals the nose radius (seed appendix L), so the strains at "
                    "the wall are of order one and the wall velocity is singular at the tip (V dR/dzeta), and the peak "
-                   "pressure stays above 14 bar out to about a hundred radii: the over-threshold volume is that swept by "
-                   "a front strong enough, and it is not converged in the radial modes at 40 x 160 (it keeps growing as "
-                   "J resolves the front). It is reported as the seed's criterion asks, with that caveat; a smoother "
-                   "nose or a rate-limited contact would converge.\n\n",
-                M_PI * (g.r_outer * g.r_outer - g.r_inner * g.r_inner) * g.length * 1e6, front * 100, v_causal * 1e6);
+                   "pressure stays above 14 bar well away from the wall. The over-threshold volume changes by %.0f %% "
+                   "from 40 x 40 to 40 x %d radial modes and by %.0f %% with the map grid: converged to about that, the "
+                   "peak in the cell at the wall is not (it grows as the cell shrinks toward the singular tip). It is "
+                   "reported as the seed's criterion asks, with that caveat.\n\n",
+                M_PI * (g.r_outer * g.r_outer - g.r_inner * g.r_inner) * g.length * 1e6, front * 100, v_causal * 1e6,
+                100 * fabs(vols[nc > 2 ? 2 : 1] - vols[0]) / vols[0], cfg[nc > 2 ? 2 : 1][1],
+                nc > 3 ? 100 * fabs(vols[3] - vols[2]) / vols[2] : 0.0);
 }
 
 /* ---- H. viscoelastic tissue and a fixed outer surface against FE ------------------------------ */
