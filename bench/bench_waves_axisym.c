@@ -3,7 +3,8 @@
  *
  * The cylinder of seed Table A-1; 1000 steps of 0.1 us. Rows: the 40 x 20 modes alone
  * (baseline: roots, shapes and norms), the issue's configuration (40 axial x 20 radial modes, 8
- * rings, a prescribed radial velocity, 1000 steps), then a pressure trapezoid on the footprint
+ * rings, a prescribed radial velocity, 1000 steps), the same with the standard linear solid
+ * (appendix K section 2b, the exact modal equations), then a pressure trapezoid on the footprint
  * (split into the same 8 rings) with more radial modes, and the FE solution on grids of N
  * elements per inch. Accuracy: the largest difference of the station histories from a reference
  * (the 80 x 320 modal solution), relative to each station's peak, for displacements and for the
@@ -157,6 +158,17 @@ int main(void)
     printf("| **issue configuration: 40 x 20 modes, 8 rings, prescribed radial velocity, 1000 steps** | **%.4f** | %.2f "
            "| - | - |\n",
            tv, tv / base);
+    /* the same with the standard linear solid (exact modal equations: oscillator, relaxation lag
+     * and creep lag per step) */
+    wt_axisym_spec sl = sv;
+    sl.viscoelastic = 1;
+    sl.tau_sigma = 10e-6;
+    sl.tau_epsilon = 5e-6;
+    wt_axisym_result *rl = NULL;
+    double tl = time_modal(&sl, runs, &rl);
+    printf("| issue configuration, standard linear solid (tau_s = 10 us, tau_e = 5 us, exact) | %.4f | %.2f | - | - |\n", tl,
+           tl / base);
+    wt_axisym_result_free(rl);
     int MJ[][2] = {{40, 20}, {40, 40}, {40, 80}, {40, 160}};
     double err_modal[4];
     for (int i = 0; i < 4; i++) {
