@@ -183,8 +183,9 @@ static int null_vector(det_ctx *d, double omega, double c[4], double *rel_sing)
     return 0;
 }
 
+/* The scan polls the cancel flag of pg (may be NULL) every 64 steps. */
 static wt_status find_modes(int n, double r0, double r1, double ce, double cs, double beta, int count,
-                            double *omega, double (*coef)[4])
+                            double *omega, double (*coef)[4], wt_progress *pg)
 {
     det_ctx d = {.n = n, .beta = beta, .ce = ce, .cs = cs, .r0 = r0, .r1 = r1};
     double dw = M_PI * cs / (r1 - r0) / 32.0, w0 = 0.02 * dw;
@@ -199,6 +200,7 @@ static wt_status find_modes(int n, double r0, double r1, double ce, double cs, d
             st = WT_ESOLVER;
             break;
         }
+        if ((it & 63) == 63 && (st = wt_progress_check(pg)) != WT_OK) break;
         double w1 = w0 + dw, f1 = det_fn(w1, &d);
         if (d.bad) {
             st = WT_ESOLVER;
@@ -231,17 +233,24 @@ static wt_status find_modes(int n, double r0, double r1, double ce, double cs, d
 }
 
 /* The axisymmetric (n = 0) modes: the plane-strain radial problem with traction-free surfaces,
- * solved by waves_plane.c. */
-static wt_status axisym_model(double r_in, double r_out, double E, double rho, double nu, int count, wt_radial **out)
+ * solved by waves_plane.c, 16 modes at a time with the cancel flag of pg (may be NULL) polled
+ * between them. */
+static wt_status axisym_model(double r_in, double r_out, double E, double rho, double nu, int count, wt_radial **out,
+                              wt_progress *pg)
 {
     wt_radial_layer_def layer = {r_out, E, rho, nu};
     wt_radial_def d = {WT_RADIAL_PLANE_STRAIN, WT_INNER_TRACTION, WT_OUTER_FREE, r_in, 1, &layer, 0.0};
     wt_status st = wt_radial_create(&d, out, NULL);
-    if (st == WT_OK && (st = wt_radial_solve_modes(*out, (size_t)count)) != WT_OK) {
+    for (int m = 0; st == WT_OK && m < count;) {
+        m = m + 16 < count ? m + 16 : count;
+        st = wt_radial_solve_modes(*out, (size_t)m);
+        if (st == WT_OK) st = wt_progress_check(pg);
+    }
+    if (st != WT_OK) {
         wt_radial_free(*out);
         *out = NULL;
     }
-    return st == WT_ENOMEM ? WT_ENOMEM : st == WT_OK ? WT_OK : WT_ESOLVER;
+    return st == WT_ENOMEM || st == WT_ECANCELED ? st : st == WT_OK ? WT_OK : WT_ESOLVER;
 }
 
 wt_status wt_circ_homog_freqs(int n, double r_in, double r_out, double c_s, double beta, int count,
@@ -249,10 +258,10 @@ wt_status wt_circ_homog_freqs(int n, double r_in, double r_out, double c_s, doub
 {
     if (n < 0 || count < 1 || !(r_in > 0) || !(r_out > r_in) || !(c_s > 0) || !(beta > -1)) return WT_EINVAL;
     double ce = c_s * sqrt(beta + 2.0);
-    if (n > 0) return find_modes(n, r_in, r_out, ce, c_s, beta, count, omega, NULL);
+    if (n > 0) return find_modes(n, r_in, r_out, ce, c_s, beta, count, omega, NULL, NULL);
     double mu = c_s * c_s, lam = beta * mu; /* unit density */
     wt_radial *rad = NULL;
-    wt_status st = axisym_model(r_in, r_out, mu * (3 * lam + 2 * mu) / (lam + mu), 1.0, lam / (2 * (lam + mu)), count, &rad);
+    wt_status st = axisym_model(r_in, r_out, mu * (3 * lam + 2 * mu) / (lam + mu), 1.0, lam / (2 * (lam + mu)), count, &rad, NULL);
     for (int i = 0; st == WT_OK && i < count; i++) omega[i] = wt_radial_omega(rad, (size_t)i);
     wt_radial_free(rad);
     return st;
@@ -486,13 +495,14 @@ static wt_status build(wt_circ *c, wt_progress *pg, wt_error *err)
         }
         if (n == 1) c->f[nf++] = (tfun){.kind = TF_RIGID, .harm = h, .n = 1, .m = 0, .scale = 1};
         if (n == 0) {
-            st = axisym_model(s->r_inner, s->r_outer, s->E, s->rho, s->nu, NR, &c->rad);
+            st = axisym_model(s->r_inner, s->r_outer, s->E, s->rho, s->nu, NR, &c->rad, pg);
             for (int m = 0; st == WT_OK && m < NR; m++) om[m] = wt_radial_omega(c->rad, (size_t)m);
         } else
-            st = find_modes(n, s->r_inner, s->r_outer, c->ce, c->cs, c->beta, NR, om, cf);
+            st = find_modes(n, s->r_inner, s->r_outer, c->ce, c->cs, c->beta, NR, om, cf, pg);
         if (st) {
             free(om);
             free(cf);
+            if (st == WT_ECANCELED) return st;
             return wt_error_set(err, st, "", "homogeneous modes of order %d not found", n);
         }
         for (int m = 0; m < NR; m++) {

@@ -522,6 +522,20 @@ wt_status wt_radial_solve_modes(wt_radial *s, size_t n)
     return st;
 }
 
+/* wt_radial_solve_modes() in steps of 16 modes with the cancel flag polled between them:
+ * a segmented cylinder costs a shot through every layer per root evaluation, and thousands
+ * of new modes found in one call kept a cancelled job running for a tenth of a second. */
+static wt_status solve_modes_polled(wt_radial *s, size_t n, wt_progress *pg)
+{
+    wt_status st = WT_OK;
+    for (size_t m = s->n; st == WT_OK && m < n;) {
+        m = m + 16 < n ? m + 16 : n;
+        st = wt_radial_solve_modes(s, m);
+        if (st == WT_OK) st = wt_progress_check(pg);
+    }
+    return st;
+}
+
 /* ---------------------------------------------------------------- evaluation */
 
 static size_t layer_at(const wt_radial *s, double r)
@@ -591,7 +605,8 @@ wt_status wt_radial_response(wt_radial *s, const wt_radial_load *ld, size_t n_mo
     if (is_traction(ld->kind) != (s->inner == WT_INNER_TRACTION) || is_axial(ld->kind) != (s->kind == WT_RADIAL_SHEAR) ||
         ld->kind == WT_LOAD_ACCELERATION)
         return wt_error_set(err, WT_EINVAL, "/waves/load/kind", "load kind does not match the radial model");
-    wt_status st = wt_radial_solve_modes(s, n_modes);
+    wt_status st = solve_modes_polled(s, n_modes, pg);
+    if (st == WT_ECANCELED) return st;
     if (st != WT_OK)
         return wt_error_set(err, st, "/waves/modes", "could not find %zu radial modes (%s)", n_modes, wt_strerror(st));
     int exact = ld->viscoelastic && ld->method == WT_SLS_EXACT, trac = s->inner == WT_INNER_TRACTION;
@@ -757,7 +772,8 @@ wt_status wt_radial_mixed(wt_radial *s, const wt_radial_load *ld, double t_relea
         return wt_error_set(err, WT_EINVAL, "/waves/load/release", "need a positive step, a release time >= 0 and times >= 0");
     for (size_t k = 1; k < n_t; k++)
         if (!(t[k] >= t[k - 1])) return wt_error_set(err, WT_EINVAL, "/waves", "output times must not decrease");
-    wt_status st = wt_radial_solve_modes(s, n_modes);
+    wt_status st = solve_modes_polled(s, n_modes, pg);
+    if (st == WT_ECANCELED) return st;
     if (st != WT_OK)
         return wt_error_set(err, st, "/waves/modes", "could not find %zu radial modes (%s)", n_modes, wt_strerror(st));
     size_t nm = n_modes, nv = 5 * n_h + 1; /* per station u, u', sigma_rr, sigma_tt, sigma_zz; bore p */
