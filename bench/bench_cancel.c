@@ -9,7 +9,8 @@
  * the latency (a run that finishes before the flag goes up is not counted; one that returns
  * its result although the flag was up counts with the time it took, as "finished anyway":
  * its worker was busy that long too). Prints a markdown
- * section: the median and largest latency per case, and the largest of all.
+ * section: the median and largest latency per case, and the largest of all. An argument
+ * restricts the run to the cases whose file names contain it.
  * No seed equations: this measures the solver's cancellation checks.
  */
 #include <dirent.h>
@@ -54,8 +55,9 @@ static void sleep_s(double s)
 
 static int cmp_names(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    const char *only = argc > 1 ? argv[1] : NULL; /* a part of the case names to measure */
     wt_init();
     DIR *d = opendir("clients/examples");
     if (!d) {
@@ -67,7 +69,8 @@ int main(void)
     struct dirent *e;
     while ((e = readdir(d)) && n < MAXCASES) {
         size_t l = strlen(e->d_name);
-        if (l > 5 && !strcmp(e->d_name + l - 5, ".json")) names[n++] = strdup(e->d_name);
+        if (l > 5 && !strcmp(e->d_name + l - 5, ".json") && (!only || strstr(e->d_name, only)))
+            names[n++] = strdup(e->d_name);
     }
     closedir(d);
     qsort(names, (size_t)n, sizeof *names, cmp_names);

@@ -6,7 +6,8 @@
 #   2. GET /v1/jobs/ID with keep-alive: requests/s and p99;
 #   3. end to end with 2 workers: 1-D sphere jobs completed per second (summary outputs, and
 #      the default outputs with the 200-sample trajectory);
-#   4. wtd's resident memory through 100,000 jobs.
+#   4. the latency of DELETE of a running job (until its worker starts the next job);
+#   5. wtd's resident memory through 100,000 jobs.
 # Each throughput is the median of REPS runs (default 3) of SECS seconds (default 5).
 set -u
 : "${WT_BIN:=bin}" "${REPS:=3}" "${SECS:=5}" "${CONNS:=64}" "${JOBS:=100000}"
@@ -115,6 +116,33 @@ mem_jobs=$(succeeded)
 rss1=$(rss_kib)
 stop
 
+# DELETE of a running job: one worker solving a long stress-wave job (an acoustic disk of
+# 8000 x 1200 modes, ~17 s), DELETE once it runs, then a small job; the time from sending the
+# DELETE to the small job's recorded start is the cancel latency plus one submission. REPS*2 runs.
+now_ms() { date +%s%3N; }
+start "$T/cancel.db" --workers 1 --running-delay 0
+: > "$T/cancel"
+k=0
+while [ $k -lt $((REPS * 2)) ]; do
+    k=$((k + 1))
+    printf '{"waves": {"model": "acoustic", "r_inner": "6.35 mm", "r_outer": "25.4 mm", "length": "12.7 mm", "outer": "fixed", "material": {"E": "3.1e9 dyn/cm2", "density": "0.93 g/cm3", "poisson": 0.48}, "load": {"kind": "pressure", "amplitude": "%s Pa", "history": [["0 us", 0], ["2 us", 1], ["6 us", 1], ["8 us", 0]]}, "stations": [{"r": "0 mm", "z": "6.35 mm"}], "duration": "20 us", "samples": 81, "modes": [8000, 1200]}, "outputs": ["waves"]}' "$k" > "$T/long.json"
+    lid=$(curl -s --data-binary @"$T/long.json" "$URL/v1/jobs" | sed 's/.*"id":"\{0,1\}\([0-9]*\).*/\1/')
+    i=0
+    until curl -s "$URL/v1/jobs/$lid" | grep -q '"status":"running"'; do i=$((i + 1)); [ $i -lt 500 ] || break; sleep 0.01; done
+    sleep 0.3
+    t0=$(now_ms)
+    curl -s -o /dev/null -X DELETE "$URL/v1/jobs/$lid"
+    sid=$(printf '{"projectile": {"diameter": "0.25 in", "material": "steel"}, "impact": {"velocity": "%s ft/s"}}' $((1300 + k)) |
+        curl -s --data-binary @- "$URL/v1/jobs" | sed 's/.*"id":"\{0,1\}\([0-9]*\).*/\1/')
+    i=0
+    until curl -s "$URL/v1/jobs/$sid" | grep -q '"status":"succeeded"'; do i=$((i + 1)); [ $i -lt 2000 ] || break; sleep 0.005; done
+    started=$(curl -s "$URL/v1/jobs/$sid" | sed -n 's/.*"started":"\([^"]*\)".*/\1/p')
+    t1=$(date -d "$started" +%s%3N)
+    echo $((t1 - t0)) >> "$T/cancel"
+done
+stop
+cancel_med=$(median < "$T/cancel") cancel_max=$(sort -n "$T/cancel" | tail -n 1)
+
 verdict() { awk -v a="$1" -v b="$2" -v dir="$3" 'BEGIN { ok = dir == "ge" ? a >= b : a < b; print ok ? "met" : "**missed**" }'; }
 cat << EOF
 ## HTTP service (bench/bench_service.sh)
@@ -131,6 +159,7 @@ only); the workers solve them while the submissions come in.
 | GET /v1/jobs/ID, keep-alive | $get_rate requests/s, p99 $get_p99 ms | >= 30000 req/s, p99 < 20 ms | $(verdict "$get_rate" 30000 ge), $(verdict "$get_p99" 20 lt) |
 | end to end, 2 workers, summary outputs | $e2e_sum jobs completed/s ($e2e_sum_n jobs in $e2e_sum_t s) | >= 1000 jobs/s | $(verdict "$e2e_sum" 1000 ge) |
 | end to end, 2 workers, + body and 200-sample trajectory | $e2e_traj jobs completed/s ($e2e_traj_n jobs in $e2e_traj_t s) | - | |
+| DELETE of a running job to its worker starting the next job | median $cancel_med ms, largest $cancel_max ms ($((REPS * 2)) runs) | < 100 ms | $(verdict "$cancel_max" 100 lt) |
 | wtd resident memory through $mem_jobs jobs | $((rss0 / 1024)) MiB at start, at most $((max / 1024)) MiB, $((rss1 / 1024)) MiB at the end | < 64 MiB | $(verdict "$max" 65536 lt) |
 
 Answers other than 201 during the FULL runs: $post_full_other; mean write operations per
