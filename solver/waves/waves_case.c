@@ -522,6 +522,11 @@ wt_status wt_waves_spec_parse(wt_parser *p, json_t *section, json_t *res, wt_wav
     if (s == WT_OK) s = wt_parse_enum(p, section, "outer", wt_waves_outer_names, WT_OUTER_FREE, &outer, res);
     w->outer = (wt_waves_outer)outer;
     if (s == WT_OK) s = parse_material(p, section, &w->material, res);
+    if (s == WT_OK && w->model == WT_WAVES_ACOUSTIC && w->material.viscoelastic) {
+        wt_parser_push(p, "material");
+        s = wt_parser_fail(p, "viscoelastic", WT_EINVAL, "the acoustic model is a fluid: its damping is `viscosity` (Eq. A12)");
+        wt_parser_pop(p);
+    }
     if (s == WT_OK && w->from_trajectory && json_object_get(section, "load"))
         s = wt_parser_fail(p, "load", WT_EINVAL, "comes from the projectile's nose and trajectory (leave it out)");
     if (s == WT_OK && !w->from_trajectory) s = parse_load(p, section, w, res);

@@ -325,6 +325,8 @@ static void test_errors(void)
        "{\"tau_sigma\": \"1 us\", \"tau_epsilon\": \"2 us\"}");
     E1("viscoelastic method unknown", WT_EINVAL, "/waves/material/viscoelastic/method", "material/viscoelastic",
        "{\"tau_sigma\": \"2 us\", \"tau_epsilon\": \"1 us\", \"method\": \"seed\"}");
+    E3("viscoelastic acoustic disk", WT_EINVAL, "/waves/material/viscoelastic", "model", "\"acoustic\"", "length",
+       "0.0127", "material/viscoelastic", "{\"tau_sigma\": \"2 us\", \"tau_epsilon\": \"1 us\"}");
     E1("tau wrong unit", WT_EUNIT, "/waves/material/viscoelastic/tau_sigma", "material/viscoelastic",
        "{\"tau_sigma\": \"1 m\", \"tau_epsilon\": \"2 us\"}");
     /* load */
