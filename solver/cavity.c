@@ -287,12 +287,16 @@ static void rot_blend(const double a[3][3], const double b[3][3], double f, doub
 }
 
 /* Records the crossings of body points (q: body frame, n: outward normals or NULL, area) of the
- * station planes. geometric: also accumulate the lateral velocity estimate. */
-static void sweep(const wt_traj *tr, const double *sigma, const wt_vec3 *com_body, const wt_vec3 *q, const wt_vec3 *nrm,
-                  const double *area, size_t nq, wt_tract *T, sweep_acc *acc, double ds, int record_section)
+ * station planes. geometric: also accumulate the lateral velocity estimate. Polls pg's cancel
+ * flag every 16 trajectory intervals (a fine trajectory times thousands of surface points takes
+ * a tenth of a second): WT_ECANCELED, else WT_OK. */
+static wt_status sweep(const wt_traj *tr, const double *sigma, const wt_vec3 *com_body, const wt_vec3 *q,
+                       const wt_vec3 *nrm, const double *area, size_t nq, wt_tract *T, sweep_acc *acc, double ds,
+                       int record_section, wt_progress *pg)
 {
     size_t nb = T->bins;
     for (size_t j = 0; j + 1 < tr->n; j++) {
+        if ((j & 15) == 0 && wt_progress_check(pg) != WT_OK) return WT_ECANCELED;
         const wt_traj_sample *a = &tr->s[j], *b = &tr->s[j + 1];
         double dt = b->t - a->t;
         if (!(dt > 0)) continue;
@@ -348,6 +352,7 @@ static void sweep(const wt_traj *tr, const double *sigma, const wt_vec3 *com_bod
             }
         }
     }
+    return WT_OK;
 }
 
 /* Time at which the centre of mass crosses the plane of station S, and its speed then; NAN
@@ -501,11 +506,12 @@ wt_status wt_cavity_run(const wt_cavity_spec *spec, const wt_traj *tr, const wt_
         }
     }
     if (spec->envelope == WT_ENVELOPE_SURFACE) {
-        sweep(tr, sigma, &com, q, nq, area, ne, T, acc, ds, 1);
+        s = sweep(tr, sigma, &com, q, nq, area, ne, T, acc, ds, 1, pg);
     } else {
-        sweep(tr, sigma, &com, q + ne, NULL, NULL, nk, T, acc, ds, 1);
-        sweep(tr, sigma, &com, q, nq, area, ne, T, acc, ds, 0);
+        s = sweep(tr, sigma, &com, q + ne, NULL, NULL, nk, T, acc, ds, 1, pg);
+        if (s == WT_OK) s = sweep(tr, sigma, &com, q, nq, area, ne, T, acc, ds, 0, pg);
     }
+    if (s != WT_OK) goto fail;
     for (size_t k = 0; k < n; k++) {
         wt_tract_station *S = &T->st[k];
         double A = 0;

@@ -548,6 +548,7 @@ static wt_status build(wt_circ *c, wt_progress *pg, wt_error *err)
     /* normalise the modes: int (U^2 + V^2) r dr = 1 (and the other functions likewise) */
     for (int i = 0; i < nf; i++) {
         double nn = 0, f[4];
+        if ((i & 7) == 7 && (st = wt_progress_check(pg))) goto done; /* Q Bessel evaluations each */
         for (int q = 0; q < Q; q++) {
             if (tf_eval(c, &c->f[i], rq[q], f)) {
                 st = wt_error_set(err, WT_ESOLVER, "", "Bessel function evaluation failed");
@@ -572,6 +573,7 @@ static wt_status build(wt_circ *c, wt_progress *pg, wt_error *err)
         for (int j = 0; j < nh; j++) {
             const tfun *t = &c->f[c->hstart[h] + j];
             int n = t->n;
+            if ((j & 7) == 7 && (st = wt_progress_check(pg))) goto done;
             for (int q = 0; q < Q; q++) {
                 double f[4], r = rq[q], sw = sqrt(wq[q] * r);
                 tf_eval(c, t, r, f);

@@ -310,9 +310,12 @@ static void appendix_m_pulse(vdoc *D)
     vdoc_printf(D, "| elements | u | order | sigma_rr | sigma_tt | order | sigma_zz | time (ms) |\n|---|---|---|---|---|---|---|---|\n");
     for (size_t i = 0; i < nne; i++) {
         double eu = err(f[i], mref, 3, nt, 0, 0), es = err(f[i], mref, 3, nt, 3, 0);
-        double ou = i ? log2(err(f[i - 1], mref, 3, nt, 0, 0) / eu) : NAN;
-        double os = i ? log2(err(f[i - 1], mref, 3, nt, 3, 0) / es) : NAN;
-        vdoc_printf(D, "| %zu | %.2e | %.2f | %.2e | %.2e | %.2f | %.2e | %.0f |\n", nels[i], eu, ou,
+        char ou[16] = "-", os[16] = "-"; /* no order for the coarsest grid */
+        if (i) {
+            snprintf(ou, sizeof ou, "%.2f", log2(err(f[i - 1], mref, 3, nt, 0, 0) / eu));
+            snprintf(os, sizeof os, "%.2f", log2(err(f[i - 1], mref, 3, nt, 3, 0) / es));
+        }
+        vdoc_printf(D, "| %zu | %.2e | %s | %.2e | %.2e | %s | %.2e | %.0f |\n", nels[i], eu, ou,
                     err(f[i], mref, 3, nt, 2, 0), es, os, err(f[i], mref, 3, nt, 4, 0), tf[i] * 1e3);
     }
     /* Checks: 200 modes within 2 % of the FE (issue 6), both converged together. */
