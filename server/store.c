@@ -104,8 +104,12 @@ typedef struct reader {
 
 /* WAL frames (pages) written that start a checkpoint; WAL size at which the writer itself
  * finishes the copy between two transactions, so that the next one starts the WAL anew (a
- * checkpoint running beside a stream of transactions never catches up by itself) */
-enum { CKPT_FRAMES = 1000, RESTART_FRAMES = 32000 };
+ * checkpoint running beside a stream of transactions never catches up by itself). The
+ * restart size (8000 frames of 4 KiB pages, about 33 MB) stays below journal_size_limit
+ * (64 MiB), so a restart overwrites the WAL in place: a WAL grown past the limit is truncated
+ * at every restart, and that truncation (freeing tens of MB, then fsync) stalled the next
+ * commit by 40-60 ms, the POST p99. */
+enum { CKPT_FRAMES = 1000, RESTART_FRAMES = 8000 };
 
 struct wtd_store {
     wtd_store_config cfg;
