@@ -108,8 +108,9 @@ static json_t *e_used(const void *c)
     add_material_value(mats, json_object_get(proj, "material"));
     size_t i;
     json_t *layer;
-    json_array_foreach(json_object_get(json_object_get(res, "target"), "layers"), i, layer)
+    json_array_foreach(json_object_get(json_object_get(res, "target"), "layers"), i, layer) {
         add_material_value(mats, json_object_get(layer, "material"));
+    }
     add_material_value(mats, json_object_get(json_object_get(res, "waves"), "material"));
     json_t *out = json_pack("{s:o}", "materials", mats);
     const char *ref = json_string_value(json_object_get(json_object_get(res, "retardation"), "reference"));

@@ -789,6 +789,8 @@ enum wtd_op_rc wtd_store_exec(wtd_store *s, wtd_op *op)
 {
     waiter w = {s, 0};
     op->done = exec_done;
+    /* w outlives the operation: this function waits below until exec_done has run */
+    // cppcheck-suppress autoVariables
     op->user = &w;
     wtd_store_post(s, op);
     pthread_mutex_lock(&s->mu);

@@ -269,7 +269,7 @@ static int cmd_mesh(int argc, char **argv)
     }
     wt_error err = {0};
     char *buf = NULL, why[160];
-    size_t len;
+    size_t len = 0;
     double scale;
     wt_mesh *m = NULL;
     wt_body *b = NULL;

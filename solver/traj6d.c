@@ -861,7 +861,7 @@ wt_status wt_traj6d_solve(const wt_traj_rigid *body, const wt_target *tg, const 
     }
     /* The largest yaw over the accepted steps too (while the body still moves at 1% of v0). */
     for (size_t i = 0; i < S.n_hist; i++) {
-        wt_traj_sample smp;
+        wt_traj_sample smp = {0};
         smp.v = wt_v3(S.hist[i].y[3], S.hist[i].y[4], S.hist[i].y[5]);
         quat_to_rot(S.hist[i].y + 9, smp.rot);
         wt_traj_sample_set_yaw(&smp);

@@ -268,7 +268,11 @@ static void check_gel(void)
         for (int j = 0; j < 3; j++) {
             if (sscanf(p, " vertex %lf %lf %lf%n", &f[j][0], &f[j][1], &f[j][2], &k) != 3) stl_ok = 0;
             p += k;
-            if (nv == cap) verts = realloc(verts, (cap *= 2) * sizeof *verts);
+            if (nv == cap) {
+                double(*grown)[3] = realloc(verts, (cap *= 2) * sizeof *verts);
+                if (!grown) abort(); /* out of memory in a test */
+                verts = grown;
+            }
             memcpy(verts[nv++], f[j], sizeof f[j]);
         }
         k = 0;

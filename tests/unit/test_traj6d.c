@@ -79,7 +79,7 @@ static size_t gl_sphere(double r, int n_mu, int n_phi, wt_surface_element **out)
 static size_t gl_plate(double L, int n, wt_vec3 off, wt_surface_element **out)
 {
     gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc((size_t)n);
-    double y[64], w[64];
+    double y[64] = {0}, w[64] = {0};
     int m = 0;
     for (int h = 0; h < 2; h++)
         for (int i = 0; i < n; i++, m++)

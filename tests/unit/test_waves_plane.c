@@ -264,7 +264,8 @@ static void hist_alloc(wt_radial_hist *h, double r, size_t n)
 {
     double *m = calloc(6 * n, sizeof *m);
     wt_radial_hist x = {r, m, m + n, m + 2 * n, m + 3 * n, m + 4 * n, m + 5 * n};
-    *h = x;
+    *h = x; /* h->u owns the block (hist_free) */
+    // cppcheck-suppress memleak
 }
 
 static double maxdiff(const double *a, const double *b, size_t n, double *peak)
