@@ -94,13 +94,13 @@ int main(void)
     printf("| case | modal solver | time (s) | independent solver | time (s) | ratio | matched accuracy |\n|---|---|---|---|---|---|---|\n");
     for (int i = 0; i < 3; i++) a[i] = galerkin_run(40, 5, 0, &u), b[i] = fe_run(20, 8, 0, &u);
     double ma = med3(a), mb = med3(b);
-    printf("| circumferential E(theta), static | Galerkin 40 x 5 | %.3f | FE 20 x 8 | %.3f | %.1f | u(r_p, 0) within 0.1%% of the converged FE |\n", ma, mb, ma / mb);
+    printf("| circumferential E(theta), static | Galerkin 40 x 5 | %.3f | FE 20 x 8 | %.3f | %.3g | u(r_p, 0) within 0.1%% of the converged FE |\n", ma, mb, ma / mb);
     for (int i = 0; i < 3; i++) a[i] = galerkin_run(150, 8, 1, &u), b[i] = fe_run(40, 16, 1, &u);
     ma = med3(a), mb = med3(b);
-    printf("| circumferential E(theta), transient 0-120 us, 3 stations | Galerkin 150 x 8 | %.3f | FE 40 x 16 explicit | %.3f | %.1f | u histories within 2.3%% / 3.6%% of the FE 80 x 32 reference |\n", ma, mb, ma / mb);
+    printf("| circumferential E(theta), transient 0-120 us, 3 stations | Galerkin 150 x 8 | %.3f | FE 40 x 16 explicit | %.3f | %.3g | u histories within 2.3%% / 3.6%% of the FE 80 x 32 reference |\n", ma, mb, ma / mb);
     for (int i = 0; i < 3; i++) a[i] = acoustic_run(1, 60, 150), b[i] = acoustic_run(0, 200, 100);
     ma = med3(a), mb = med3(b);
-    printf("| acoustic disk, pressure pulse, 6 stations | modal 60 x 150 | %.3f | FD 200 x 100 RK4 | %.3f | %.1f | within 6%% of each other |\n\n", ma, mb, ma / mb);
+    printf("| acoustic disk, pressure pulse, 6 stations | modal 60 x 150 | %.3f | FD 200 x 100 RK4 | %.3f | %.3g | within 6%% of each other |\n\n", ma, mb, ma / mb);
     printf("Ratio = modal time / independent time (median of 3 runs each, same process). The Galerkin solve is "
            "dominated by the dense coupled eigenproblem and the Bessel-function quadrature; for this 2-D problem the "
            "explicit finite elements are faster at equal accuracy.\n");
