@@ -221,6 +221,8 @@ static int write_string(wtd_buf *b, const char *str, size_t len, int ascii)
     return rc ? -1 : 0;
 }
 
+int wtd_json_string(wtd_buf *b, const char *s, size_t len) { return write_string(b, s, len, 0); }
+
 /* ---- values ---- */
 
 typedef struct keyval {

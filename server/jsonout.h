@@ -25,6 +25,9 @@ enum { WTD_JSON_SORT = 1, WTD_JSON_ASCII = 2 };
  * significant digits (1..17, as JSON_REAL_PRECISION). 0, or -1 when memory ran out or v is
  * not a value Jansson would write (b then holds a partial text). v is borrowed. */
 int wtd_json_write(wtd_buf *b, const json_t *v, int flags, int precision);
+/* Appends the JSON string of the UTF-8 text s (len bytes; NUL bytes allowed), escaped as
+ * Jansson does without JSON_ENSURE_ASCII. 0, or -1 when memory ran out. */
+int wtd_json_string(wtd_buf *b, const char *s, size_t len);
 /* The same as a new string (caller frees), NULL on failure. */
 char *wtd_json_dump(const json_t *v, int flags, int precision);
 /* Writes the real x as Jansson does at precision digits (jsonp_dtostr: %.*g, ".0" added to

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "jsonout.h"
 #include "util.h"
 
 /* Text flags of the served document: those of the canonical case, so that its resolved_case
@@ -46,24 +47,8 @@ char *wtd_provenance_static(const wtd_engine *eng, const char *host, int64_t sta
     return text;
 }
 
-/* Appends s as a JSON string (escaping quotes, backslashes and control characters). */
-static void add_str(wtd_buf *b, const char *s)
-{
-    static const char hex[] = "0123456789abcdef";
-    wtd_buf_add(b, "\"", 1);
-    const char *run = s;
-    for (; *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c >= 0x20 && c != '"' && c != '\\') continue;
-        wtd_buf_add(b, run, (size_t)(s - run));
-        char e[7] = {'\\', 'u', '0', '0', hex[c >> 4], hex[c & 15], 0};
-        if (c == '"' || c == '\\') e[1] = (char)c, e[2] = 0;
-        wtd_buf_add(b, e, strlen(e));
-        run = s + 1;
-    }
-    wtd_buf_add(b, run, (size_t)(s - run));
-    wtd_buf_add(b, "\"", 1);
-}
+/* Appends s as a JSON string. */
+static void add_str(wtd_buf *b, const char *s) { wtd_json_string(b, s, strlen(s)); }
 
 char *wtd_provenance_job(const wtd_prov_in *in)
 {

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "embed.h"
+#include "jsonout.h"
 #include "provenance.h"
 #include "util.h"
 
@@ -74,24 +75,7 @@ void wtd_app_destroy(wtd_app *app)
 
 /* ---- responses ---- */
 
-static void json_str(wtd_buf *b, const char *s)
-{
-    static const char hex[] = "0123456789abcdef";
-    wtd_buf_add(b, "\"", 1);
-    const char *run = s;
-    for (; *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c >= 0x20 && c != '"' && c != '\\') continue;
-        wtd_buf_add(b, run, (size_t)(s - run));
-        char e[7] = {'\\', 'u', '0', '0', hex[c >> 4], hex[c & 15], 0};
-        if (c == '"' || c == '\\') e[1] = (char)c, e[2] = 0;
-        else if (c == '\n') e[1] = 'n', e[2] = 0;
-        wtd_buf_add(b, e, strlen(e));
-        run = s + 1;
-    }
-    wtd_buf_add(b, run, (size_t)(s - run));
-    wtd_buf_add(b, "\"", 1);
-}
+static void json_str(wtd_buf *b, const char *s) { wtd_json_string(b, s, strlen(s)); }
 
 static void resp_take(wtd_resp *resp, int status, const char *media, wtd_buf *b)
 {

@@ -149,6 +149,20 @@ int main(void)
         json_object_set_new(big, k, json_real(i / 7.0));
     }
     CHECK(compare_doc(big, WTD_JSON_SORT, JSON_SORT_KEYS, 17), "an object of 100 members, sorted");
+    {
+        /* a bare string (the error messages of routes.c and provenance.c) */
+        static const char raw[] = "quote \" backslash \\ tab \t nl \n bell \a nul \0 UTF-8 \xc3\xa9 \xf0\x9f\x98\x80";
+        json_t *js = json_stringn(raw, sizeof raw - 1);
+        char *want = json_dumps(js, JSON_ENCODE_ANY | JSON_COMPACT);
+        wtd_buf b = {0};
+        int rc = wtd_json_string(&b, raw, sizeof raw - 1);
+        wtd_buf_add(&b, "", 1);
+        CHECK(rc == 0 && want && b.data && strcmp(b.data, want) == 0, "a string with quotes, controls, NUL and UTF-8: %s",
+              b.data ? b.data : "(none)");
+        free(want);
+        free(b.data);
+        json_decref(js);
+    }
     json_decref(big);
     json_decref(doc);
 
