@@ -277,38 +277,20 @@ static wt_status parse_retardation(wt_parser *p, json_t *sec, wt_case *c, json_t
     int bs = 0, method = 0;
     if (s == WT_OK) s = wt_parse_enum(p, sec, "beta_scaling", scalings, WT_BETA_BY_VISCOSITY, &bs, res);
     r->beta_scaling = (wt_beta_scaling)bs;
-    json_t *thr = NULL;
-    if (s == WT_OK) s = wt_parse_object(p, sec, "threshold", 0, &thr);
-    json_t *tempty = NULL;
-    if (s == WT_OK && !thr) thr = tempty = json_object();
-    if (s == WT_OK) {
-        static const char *const tkeys[] = {"method", "small_depth_reference", NULL};
-        static const char *const skeys[] = {"velocity", "density", NULL};
-        json_t *rt = json_object();
-        json_object_set_new(res, "threshold", rt);
-        wt_parser_push(p, "threshold");
-        s = wt_parse_check_keys(p, thr, tkeys);
-        if (s == WT_OK) s = wt_parse_enum(p, thr, "method", methods, WT_THRESHOLD_STATIC_LIMIT, &method, rt);
-        json_t *sd = NULL;
-        if (s == WT_OK) s = wt_parse_object(p, thr, "small_depth_reference", 0, &sd);
-        json_t *sdempty = NULL;
-        if (s == WT_OK && !sd) sd = sdempty = json_object();
-        if (s == WT_OK) {
-            json_t *rs = json_object();
-            json_object_set_new(rt, "small_depth_reference", rs);
-            wt_parser_push(p, "small_depth_reference");
-            s = wt_parse_check_keys(p, sd, skeys);
-            if (s == WT_OK)
-                s = wt_parse_quantity(p, sd, "velocity", WT_DIM_VELOCITY, WT_P_POSITIVE, SEED_BB_VCR, &r->small_depth.v_cr, rs);
+    static const char *const tkeys[] = {"method", "small_depth_reference", NULL};
+    static const char *const skeys[] = {"velocity", "density", NULL};
+    json_t *thr, *rt, *sd, *rs;
+    if (s == WT_OK && (s = wt_parse_enter(p, sec, "threshold", 0, tkeys, res, &thr, &rt)) == WT_OK) {
+        s = wt_parse_enum(p, thr, "method", methods, WT_THRESHOLD_STATIC_LIMIT, &method, rt);
+        if (s == WT_OK && (s = wt_parse_enter(p, thr, "small_depth_reference", 0, skeys, rt, &sd, &rs)) == WT_OK) {
+            s = wt_parse_quantity(p, sd, "velocity", WT_DIM_VELOCITY, WT_P_POSITIVE, SEED_BB_VCR, &r->small_depth.v_cr, rs);
             if (s == WT_OK)
                 s = wt_parse_quantity(p, sd, "density", WT_DIM_DENSITY, WT_P_POSITIVE, SEED_BB_DENSITY, &r->small_depth.density, rs);
             wt_parser_pop(p);
         }
-        json_decref(sdempty);
         wt_parser_pop(p);
     }
     r->threshold_method = (wt_threshold_method)method;
-    json_decref(tempty);
     json_decref(empty);
     return s;
 }

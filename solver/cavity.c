@@ -51,29 +51,17 @@ wt_status wt_cavity_spec_parse(wt_parser *p, json_t *sec, json_t *res, wt_cavity
                                         "max_time", "history_samples", NULL};
     *out = NULL;
     wt_cavity_spec *c = calloc(1, sizeof *c);
-    json_t *empty = json_object();
-    if (!c || !empty) {
-        free(c);
-        json_decref(empty);
-        return wt_parser_fail(p, NULL, WT_ENOMEM, "out of memory");
-    }
-    if (!sec) sec = empty;
-    wt_status s = wt_parse_check_keys(p, sec, keys);
+    if (!c) return wt_parser_fail(p, NULL, WT_ENOMEM, "out of memory");
+    wt_status s = sec ? wt_parse_check_keys(p, sec, keys) : WT_OK; /* absent: all defaults */
     int v = 0;
     if (s == WT_OK) s = wt_parse_int(p, sec, "stations", 0, 2, 20000, 50, &c->stations, res);
     if (s == WT_OK) s = wt_parse_enum(p, sec, "envelope", envelope_names, WT_ENVELOPE_SURFACE, &v, res);
     c->envelope = (wt_envelope_mode)v;
     if (s == WT_OK) s = wt_parse_int(p, sec, "surface_points", 0, 50, 1000000, 2000, &c->surface_points, res);
     if (s == WT_OK) s = wt_parse_int(p, sec, "angular_bins", 0, 4, 4096, 32, &c->angular_bins, res);
-    json_t *lat = NULL, *lsec = NULL;
-    if (s == WT_OK) s = wt_parse_object(p, sec, "lateral", 0, &lsec);
-    if (s == WT_OK) {
-        json_t *r = json_object();
-        json_object_set_new(res, "lateral", r);
-        wt_parser_push(p, "lateral");
-        json_t *l = lsec ? lsec : empty;
-        s = wt_parse_check_keys(p, l, lkeys);
-        if (s == WT_OK) s = wt_parse_enum(p, l, "method", lateral_names, WT_LATERAL_AUTO, &v, r);
+    json_t *l, *r;
+    if (s == WT_OK && (s = wt_parse_enter(p, sec, "lateral", 0, lkeys, res, &l, &r)) == WT_OK) {
+        s = wt_parse_enum(p, l, "method", lateral_names, WT_LATERAL_AUTO, &v, r);
         c->lateral = (wt_lateral_method)v;
         if (s == WT_OK)
             s = wt_parse_quantity(p, l, "fraction", WT_DIM_NONE, WT_P_FRACTION, 0.10, &c->lateral_fraction, r);
@@ -81,14 +69,8 @@ wt_status wt_cavity_spec_parse(wt_parser *p, json_t *sec, json_t *res, wt_cavity
             s = wt_parser_fail(p, "fraction", WT_EINVAL, "the geometric method takes no fraction");
         wt_parser_pop(p);
     }
-    if (s == WT_OK) s = wt_parse_object(p, sec, "lattice", 0, &lat);
-    if (s == WT_OK) {
-        json_t *r = json_object();
-        json_object_set_new(res, "lattice", r);
-        wt_parser_push(p, "lattice");
-        json_t *l = lat ? lat : empty;
-        s = wt_parse_check_keys(p, l, tkeys);
-        if (s == WT_OK) s = wt_parse_int(p, l, "masses", 0, 2, 2000, 24, &c->masses, r);
+    if (s == WT_OK && (s = wt_parse_enter(p, sec, "lattice", 0, tkeys, res, &l, &r)) == WT_OK) {
+        s = wt_parse_int(p, l, "masses", 0, 2, 2000, 24, &c->masses, r);
         if (s == WT_OK) s = wt_parse_quantity(p, l, "outer_factor", WT_DIM_NONE, WT_P_POSITIVE, 20.0, &c->outer_factor, r);
         if (s == WT_OK && !(c->outer_factor >= 2.0 && c->outer_factor <= 1000.0))
             s = wt_parser_fail(p, "outer_factor", WT_ERANGE, "must be in [2, 1000]");
@@ -117,13 +99,12 @@ wt_status wt_cavity_spec_parse(wt_parser *p, json_t *sec, json_t *res, wt_cavity
     json_t *ssec = NULL;
     if (s == WT_OK) s = wt_parse_object(p, sec, "strain", 0, &ssec);
     if (s == WT_OK) {
-        json_t *r = json_object();
-        json_object_set_new(res, "strain", r);
+        json_t *rs = json_object();
+        json_object_set_new(res, "strain", rs);
         wt_parser_push(p, "strain");
-        s = wt_strain_spec_parse(p, ssec, r, &c->strain);
+        s = wt_strain_spec_parse(p, ssec, rs, &c->strain);
         wt_parser_pop(p);
     }
-    json_decref(empty);
     if (s != WT_OK) {
         wt_cavity_spec_free(c);
         return s;

@@ -129,6 +129,22 @@ wt_status wt_parse_check_keys(wt_parser *p, json_t *obj, const char *const *allo
     return WT_OK;
 }
 
+wt_status wt_parse_enter(wt_parser *p, json_t *obj, const char *key, unsigned flags, const char *const *allowed,
+                         json_t *res, json_t **sub, json_t **res_sub)
+{
+    *res_sub = NULL;
+    wt_status s = wt_parse_object(p, obj, key, flags, sub);
+    if (s != WT_OK) return s;
+    if (res) {
+        *res_sub = json_object();
+        if (!*res_sub) return wt_parser_fail(p, key, WT_ENOMEM, "out of memory");
+        json_object_set_new(res, key, *res_sub);
+    }
+    wt_parser_push(p, key);
+    if (*sub && (s = wt_parse_check_keys(p, *sub, allowed)) != WT_OK) wt_parser_pop(p);
+    return s;
+}
+
 void wt_res_real(json_t *res, const char *key, double v)
 {
     if (res && isfinite(v)) json_object_set_new(res, key, json_real(v));

@@ -45,6 +45,14 @@ wt_status wt_parser_fail(wt_parser *p, const char *key, wt_status s, const char 
  * typo; NULL otherwise. cands is NULL-terminated. */
 const char *wt_parse_suggest(const char *word, const char *const *cands);
 
+/* Enters the object member key of obj (absent allowed unless WT_P_REQUIRED): checks its keys
+ * against allowed, stores a new object under key in res for the values the section settles on
+ * (*res_sub; NULL when res is NULL) and pushes key onto the path. *sub is the member, or NULL
+ * when it is absent, which every reader takes as "all defaults". On WT_OK the caller ends the
+ * section with wt_parser_pop(); on an error nothing stays pushed. */
+wt_status wt_parse_enter(wt_parser *p, json_t *obj, const char *key, unsigned flags, const char *const *allowed,
+                         json_t *res, json_t **sub, json_t **res_sub);
+
 /* obj must be an object whose keys are all in allowed (NULL-terminated): an unknown key is an
  * error naming it, with a "did you mean" for a near miss. */
 wt_status wt_parse_check_keys(wt_parser *p, json_t *obj, const char *const *allowed);

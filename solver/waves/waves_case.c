@@ -103,24 +103,17 @@ static wt_status parse_material(wt_parser *p, json_t *sec, wt_waves_material *m,
 {
     static const char *const keys[] = {"E", "density", "poisson", "viscoelastic", NULL};
     static const char *const vkeys[] = {"tau_sigma", "tau_epsilon", "method", NULL};
-    json_t *obj;
-    wt_status s = wt_parse_object(p, sec, "material", WT_P_REQUIRED, &obj);
+    json_t *obj, *r;
+    wt_status s = wt_parse_enter(p, sec, "material", WT_P_REQUIRED, keys, res, &obj, &r);
     if (s != WT_OK) return s;
-    json_t *r = res_child(res, "material", json_object());
-    wt_parser_push(p, "material");
-    s = wt_parse_check_keys(p, obj, keys);
-    if (s == WT_OK) s = wt_parse_quantity(p, obj, "E", WT_DIM_PRESSURE, WT_P_REQUIRED | WT_P_POSITIVE, NAN, &m->E, r);
+    s = wt_parse_quantity(p, obj, "E", WT_DIM_PRESSURE, WT_P_REQUIRED | WT_P_POSITIVE, NAN, &m->E, r);
     if (s == WT_OK)
         s = wt_parse_quantity(p, obj, "density", WT_DIM_DENSITY, WT_P_REQUIRED | WT_P_POSITIVE, NAN, &m->density, r);
     if (s == WT_OK) s = parse_poisson(p, obj, NAN, &m->poisson, r);
-    json_t *ve = NULL;
-    if (s == WT_OK) s = wt_parse_object(p, obj, "viscoelastic", 0, &ve);
-    if (s == WT_OK && ve) {
-        json_t *rv = res_child(r, "viscoelastic", json_object());
-        wt_parser_push(p, "viscoelastic");
-        s = wt_parse_check_keys(p, ve, vkeys);
-        if (s == WT_OK)
-            s = wt_parse_quantity(p, ve, "tau_sigma", WT_DIM_TIME, WT_P_REQUIRED | WT_P_POSITIVE, NAN, &m->tau_sigma, rv);
+    json_t *ve = NULL, *rv;
+    if (s == WT_OK && json_object_get(obj, "viscoelastic") &&
+        (s = wt_parse_enter(p, obj, "viscoelastic", 0, vkeys, r, &ve, &rv)) == WT_OK) {
+        s = wt_parse_quantity(p, ve, "tau_sigma", WT_DIM_TIME, WT_P_REQUIRED | WT_P_POSITIVE, NAN, &m->tau_sigma, rv);
         if (s == WT_OK)
             s = wt_parse_quantity(p, ve, "tau_epsilon", WT_DIM_TIME, WT_P_REQUIRED | WT_P_POSITIVE, NAN,
                                   &m->tau_epsilon, rv);
@@ -179,14 +172,11 @@ static wt_status parse_history(wt_parser *p, json_t *load, wt_waves_history *h, 
 static wt_status parse_load(wt_parser *p, json_t *sec, wt_waves_spec *w, json_t *res)
 {
     static const char *const keys[] = {"kind", "amplitude", "history", "release", "speed", NULL};
-    json_t *obj;
-    wt_status s = wt_parse_object(p, sec, "load", WT_P_REQUIRED, &obj);
+    json_t *obj, *r;
+    wt_status s = wt_parse_enter(p, sec, "load", WT_P_REQUIRED, keys, res, &obj, &r);
     if (s != WT_OK) return s;
-    json_t *r = res_child(res, "load", json_object());
-    wt_parser_push(p, "load");
-    s = wt_parse_check_keys(p, obj, keys);
     int kind = 0;
-    if (s == WT_OK) s = wt_parse_enum(p, obj, "kind", wt_waves_load_kind_names, -1, &kind, r);
+    s = wt_parse_enum(p, obj, "kind", wt_waves_load_kind_names, -1, &kind, r);
     if (s == WT_OK && !(model_loads[w->model] & (1u << kind))) {
         char list[200] = "";
         for (int k = 0; k < WT_LOAD_KIND_COUNT; k++)
