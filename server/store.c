@@ -323,6 +323,20 @@ static reader *reader_open(const char *path, char *err, size_t errsz)
     return r;
 }
 
+/* Closes the checkpointer's connection, the pooled readers and the writer with its statements
+ * (the threads using them have stopped). */
+static void close_connections(wtd_store *s)
+{
+    sqlite3_close(s->ck);
+    while (s->free_readers) {
+        reader *r = s->free_readers;
+        s->free_readers = r->next;
+        reader_free(r);
+    }
+    for (int i = 0; i < W_COUNT; i++) sqlite3_finalize(s->ws[i]);
+    sqlite3_close(s->w);
+}
+
 int wtd_store_open(const wtd_store_config *cfg, wtd_store **out, int *requeued, char *err,
                    size_t errsz)
 {
@@ -414,14 +428,7 @@ bad:
         pthread_mutex_unlock(&s->mu);
         pthread_join(s->ckpt, NULL);
     }
-    sqlite3_close(s->ck);
-    while (s->free_readers) {
-        reader *r = s->free_readers;
-        s->free_readers = r->next;
-        reader_free(r);
-    }
-    for (int i = 0; i < W_COUNT; i++) sqlite3_finalize(s->ws[i]);
-    sqlite3_close(s->w);
+    close_connections(s);
     free(s);
     return -1;
 }
@@ -438,14 +445,7 @@ void wtd_store_close(wtd_store *s)
     pthread_cond_broadcast(&s->ckpt_cv);
     pthread_mutex_unlock(&s->mu);
     pthread_join(s->ckpt, NULL);
-    sqlite3_close(s->ck);
-    while (s->free_readers) {
-        reader *r = s->free_readers;
-        s->free_readers = r->next;
-        reader_free(r);
-    }
-    for (int i = 0; i < W_COUNT; i++) sqlite3_finalize(s->ws[i]);
-    sqlite3_close(s->w);
+    close_connections(s);
     pthread_mutex_destroy(&s->mu);
     pthread_cond_destroy(&s->have_work);
     pthread_cond_destroy(&s->room);
