@@ -136,6 +136,20 @@ static size_t incl_crossings(const incl *k, wt_vec3 p, wt_vec3 d, double *s, siz
 
 /* ---- point queries ----------------------------------------------------------------------- */
 
+/* The layer holding u = n.p, by bisection: face[lo] <= u < face[lo + 1] (u within the stack). */
+static size_t layer_at(const wt_target *t, double u)
+{
+    size_t lo = 0, hi = t->n_layers;
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (u >= t->face[mid])
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
 static int layers_index(const wt_target *t, wt_vec3 p)
 {
     if (!(p.x >= 0)) return -1;
@@ -145,15 +159,7 @@ static int layers_index(const wt_target *t, wt_vec3 p)
             if (incl_inside(&t->inc[k], p)) return (int)(t->n_layers + k);
     double u = wt_v3_dot(t->n, p);
     if (!(u >= t->face[0]) || !(u < t->face[t->n_layers])) return -1;
-    size_t lo = 0, hi = t->n_layers; /* face[lo] <= u < face[hi] */
-    while (hi - lo > 1) {
-        size_t mid = (lo + hi) / 2;
-        if (u >= t->face[mid])
-            lo = mid;
-        else
-            hi = mid;
-    }
-    return (int)lo;
+    return (int)layer_at(t, u);
 }
 
 enum { LV_PERICARDIUM, LV_FREE_WALL, LV_CAVITY, LV_SEPTUM };
@@ -230,14 +236,7 @@ static double layers_clearance(const wt_target *t, wt_vec3 p)
     else if (!(u < t->face[n]))
         c = fmin(c, u - t->face[n]);
     else {
-        size_t lo = 0, hi = n;
-        while (hi - lo > 1) {
-            size_t mid = (lo + hi) / 2;
-            if (u >= t->face[mid])
-                lo = mid;
-            else
-                hi = mid;
-        }
+        size_t lo = layer_at(t, u);
         c = fmin(c, fmin(u - t->face[lo], t->face[lo + 1] - u));
     }
     for (size_t k = 0; k < t->n_incl; k++) c = fmin(c, incl_clearance(&t->inc[k], p));
