@@ -17,6 +17,7 @@
 
 #include "bench.h"
 #include "cavity.h"
+#include "fixture.h"
 #include "heart.h"
 #include "material.h"
 #include "parse.h"
@@ -71,16 +72,8 @@ static int time_case(const char *outputs, int runs, double *wall, double *cpu)
 
 static int time_heart(int runs, double *wall, double *cpu)
 {
-    wt_target_spec ts;
-    memset(&ts, 0, sizeof ts);
-    ts.kind = WT_TARGET_LAYERS;
-    ts.n_layers = 2;
-    ts.layers[0].material = *wt_material_find("myocardium");
-    ts.layers[0].thickness = 0.01;
-    ts.layers[1].material = *wt_material_find("blood");
-    ts.layers[1].thickness = INFINITY;
-    wt_target *tg = NULL;
-    if (wt_target_create(&ts, &tg, NULL) != WT_OK) return -1;
+    wt_target *tg = fixture_wall_on_blood(0.01);
+    if (!tg) return -1;
     wt_error err = {0};
     wt_parser p;
     wt_parser_init(&p, &err);

@@ -13,6 +13,7 @@
 
 #include "cavity.h"
 #include "check.h"
+#include "fixture.h"
 #include "heart.h"
 #include "report.h"
 #include "target.h"
@@ -254,15 +255,7 @@ static wt_tract *wall_tract(double rp, double rd)
 
 static void check_stage(void)
 {
-    wt_target_spec ts;
-    memset(&ts, 0, sizeof ts);
-    ts.n_layers = 2;
-    ts.layers[0].material = *wt_material_find("myocardium");
-    ts.layers[0].thickness = 0.01;
-    ts.layers[1].material = *wt_material_find("blood");
-    ts.layers[1].thickness = INFINITY;
-    wt_target *tg = NULL;
-    wt_target_create(&ts, &tg, NULL);
+    wt_target *tg = fixture_wall_on_blood(0.01);
     wt_error err = {0};
     wt_heart_spec *h = spec_from("{\"steps_per_beat\": 200}", &err);
     /* a small wound torn well beyond its permanent radius: closes in systole */

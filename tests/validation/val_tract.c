@@ -19,6 +19,7 @@
 
 #include "cavity.h"
 #include "check.h"
+#include "fixture.h"
 #include "heart.h"
 #include "lattice.h"
 #include "material.h"
@@ -418,16 +419,7 @@ static void bleeding_section(vdoc *d, int full)
                    "zone squeezes the passive annulus shut (heart.c): a small wound with a wide damaged zone bleeds "
                    "only in diastole, a clean one all the time.\n\n| damaged radius (mm) | open fraction | volume lost "
                    "(mL) | always-open estimate (mL) |\n|---|---|---|---|\n");
-    wt_target_spec ts;
-    memset(&ts, 0, sizeof ts);
-    ts.kind = WT_TARGET_LAYERS;
-    ts.n_layers = 2;
-    ts.layers[0].material = *wt_material_find("myocardium");
-    ts.layers[0].thickness = 0.01;
-    ts.layers[1].material = *wt_material_find("blood");
-    ts.layers[1].thickness = INFINITY;
-    wt_target *tg = NULL;
-    wt_target_create(&ts, &tg, NULL);
+    wt_target *tg = fixture_wall_on_blood(0.01);
     h = heart_spec("{\"steps_per_beat\": 400}");
     double rds[4] = {0.4e-3, 0.6e-3, 0.8e-3, 1.2e-3};
     json_t *keep = NULL;
