@@ -38,7 +38,7 @@ static wt_body_spec base_spec(wt_shape shape, double D, double L, long n)
 static double element_pass(const wt_body *b, wt_vec3 v, wt_vec3 w)
 {
     const wt_surface_element *el;
-    size_t n = wt_body_elements(b, &el);
+    size_t n = wt__body_elements(b, &el);
     wt_vec3 F = wt_v3(0, 0, 0), M = wt_v3(0, 0, 0);
     for (size_t i = 0; i < n; i++) {
         double vn = wt_v3_dot(wt_v3_add(v, wt_v3_cross(w, el[i].r)), el[i].n);
@@ -68,11 +68,11 @@ int main(void)
     /* the mesh row: a closed mesh of the .30 wedge */
     wt_body *wb = NULL;
     wt_mesh *mesh = NULL;
-    if (wt_body_create(&cut, &wb, NULL) != WT_OK || wt_body_tessellate(wb, 256, &mesh) != WT_OK) {
+    if (wt__body_create(&cut, &wb, NULL) != WT_OK || wt__body_tessellate(wb, 256, &mesh) != WT_OK) {
         fprintf(stderr, "bench_body: setup failed\n");
         return 1;
     }
-    wt_body_free(wb);
+    wt__body_free(wb);
     rows[4].spec.mesh = mesh;
     long counts[2] = {2000, 8000};
     double t_create[5][2], t_pass[5][2], tc[5][2][REPS], tp[5][2][REPS];
@@ -89,17 +89,17 @@ int main(void)
                 s.surface_elements = counts[c];
                 wt_body *b = NULL;
                 double t0 = bench_now();
-                if (wt_body_create(&s, &b, NULL) != WT_OK) return 1;
+                if (wt__body_create(&s, &b, NULL) != WT_OK) return 1;
                 tc[r][c][k] = bench_now() - t0;
                 if (k == 0)
                     bodies[r][c] = b;
                 else
-                    wt_body_free(b);
+                    wt__body_free(b);
             }
     for (size_t r = 0; r < nrows; r++)
         for (int c = 0; c < 2; c++) {
             const wt_surface_element *el;
-            n_el[r][c] = wt_body_elements(bodies[r][c], &el);
+            n_el[r][c] = wt__body_elements(bodies[r][c], &el);
         }
     for (int k = 0; k < REPS; k++)
         for (size_t r = 0; r < nrows; r++)
@@ -112,7 +112,7 @@ int main(void)
         for (int c = 0; c < 2; c++) {
             t_create[r][c] = bench_median(tc[r][c], REPS);
             t_pass[r][c] = bench_median(tp[r][c], REPS);
-            wt_body_free(bodies[r][c]);
+            wt__body_free(bodies[r][c]);
         }
     wt_mesh_free(mesh);
     printf("## Projectile geometry (bench_body)\n\n");

@@ -1,7 +1,7 @@
 /* bench_retard.c - the 1-D sphere case: a loop of 10^5 solves, median of repeated runs.
  *
  * Rows: the closed-form depth alone (baseline), the closed-form solve with 200 samples alone
- * (wt_traj1d_solve: the numerical kernel of the trajectory), wt_run of a parsed case with the
+ * (wt__traj1d_solve: the numerical kernel of the trajectory), wt_run of a parsed case with the
  * penetration summary only, wt_run with the 200-sample trajectory, and parse + run from JSON
  * text. Ratios are against the baseline of the same invocation. Prints a markdown section.
  */
@@ -27,7 +27,7 @@ static double time_depth(int loop)
 {
     const wt_retard_ref *ref = wt_retard_ref_find(WT_RETARD_DEFAULT_REF);
     double t0 = bench_cpu_now(), acc = 0;
-    for (int i = 0; i < loop; i++) acc += wt_retard_depth(&ref->coef, 300.0 + 1e-3 * i);
+    for (int i = 0; i < loop; i++) acc += wt__retard_depth(&ref->coef, 300.0 + 1e-3 * i);
     sink = acc;
     return (bench_cpu_now() - t0) / loop;
 }
@@ -41,9 +41,9 @@ static double time_solve_1d(int loop)
     double t0 = bench_cpu_now(), acc = 0;
     for (int i = 0; i < loop; i++) {
         wt_traj1d t;
-        if (wt_traj1d_solve(&layer, 1, 356.6 + 1e-3 * i, 0.1, 200, &t, NULL) != WT_OK) return -1;
+        if (wt__traj1d_solve(&layer, 1, 356.6 + 1e-3 * i, 0.1, 200, &t, NULL) != WT_OK) return -1;
         acc += t.x[t.n / 2];
-        wt_traj1d_clear(&t);
+        wt__traj1d_clear(&t);
     }
     sink = acc;
     return (bench_cpu_now() - t0) / loop;
@@ -85,7 +85,7 @@ int main(int argc, char **argv)
            "0.25 in steel sphere into 20%% gelatin at 1170 ft/s; loop of %d cases (%d for the slower rows), "
            "median of %d runs, process CPU time per case.\n\n| what | median per case | ratio to baseline |\n|---|---|---|\n"
            "| closed-form depth delta(v) (baseline) | %.3f us | 1.0 |\n"
-           "| closed-form solve, 200 samples (wt_traj1d_solve alone) | %.2f us | %.1f |\n"
+           "| closed-form solve, 200 samples (wt__traj1d_solve alone) | %.2f us | %.1f |\n"
            "| wt_run, penetration summary (target < 2 us) | %.2f us | %.1f |\n"
            "| wt_run, summary + 200-sample trajectory (target < 10 us) | %.2f us | %.1f |\n"
            "| parse JSON + wt_run, summary | %.2f us | %.1f |\n\n",

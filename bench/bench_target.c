@@ -28,13 +28,13 @@ static wt_target *build(const char *json)
     json_t *sec = json_loads(json, 0, NULL);
     wt_error err = {0};
     wt_parser p;
-    wt_parser_init(&p, &err);
+    wt__parser_init(&p, &err);
     wt_target_spec spec;
     memset(&spec, 0, sizeof spec);
     wt_target *t = NULL;
-    if (!sec || wt_target_spec_parse(&p, sec, NULL, &spec) != WT_OK || wt_target_create(&spec, &t, &err) != WT_OK)
+    if (!sec || wt__target_spec_parse(&p, sec, NULL, &spec) != WT_OK || wt__target_create(&spec, &t, &err) != WT_OK)
         fprintf(stderr, "bench_target: %s: %s\n", err.path, err.message);
-    wt_target_spec_clear(&spec);
+    wt__target_spec_clear(&spec);
     json_decref(sec);
     return t;
 }
@@ -50,7 +50,7 @@ static double time_points(const wt_target *t, const wt_vec3 *p, int reps)
     double t0 = bench_now();
     long acc = 0;
     for (int r = 0; r < reps; r++)
-        for (int i = 0; i < NPTS; i++) acc += wt_target_material_index_at(t, p[i]);
+        for (int i = 0; i < NPTS; i++) acc += wt__target_material_index_at(t, p[i]);
     sink = (double)acc;
     return (bench_now() - t0) / ((double)reps * NPTS);
 }
@@ -59,7 +59,7 @@ static double time_clearance(const wt_target *t, const wt_vec3 *p, int reps)
 {
     double t0 = bench_now(), acc = 0;
     for (int r = 0; r < reps; r++)
-        for (int i = 0; i < NPTS; i++) acc += wt_target_clearance(t, p[i]);
+        for (int i = 0; i < NPTS; i++) acc += wt__target_clearance(t, p[i]);
     sink = acc;
     return (bench_now() - t0) / ((double)reps * NPTS);
 }
@@ -68,7 +68,7 @@ static double time_rays(const wt_target *t, const wt_vec3 *p, const wt_vec3 *d, 
 {
     double t0 = bench_now(), acc = 0;
     for (int r = 0; r < reps; r++)
-        for (int i = 0; i < NPTS; i++) acc += wt_target_next_interface(t, p[i], d[i]);
+        for (int i = 0; i < NPTS; i++) acc += wt__target_next_interface(t, p[i], d[i]);
     sink = acc;
     return (bench_now() - t0) / ((double)reps * NPTS);
 }
@@ -142,10 +142,10 @@ int main(void)
         }
     double base = 0;
     printf("## Target material field (bench/bench_target.c)\n\n"
-           "Point query `wt_target_material_index_at` and ray query `wt_target_next_interface` over %d fixed points in "
+           "Point query `wt__target_material_index_at` and ray query `wt__target_next_interface` over %d fixed points in "
            "each target's region (random directions for rays), median of %d runs; ratios to the one-slab point query. "
            "\"Per RHS\" is 2000 point queries, the surface elements of one right-hand-side evaluation; "
-           "`wt_target_clearance` (a lower bound of the distance to the nearest interface) lets an engine make one "
+           "`wt__target_clearance` (a lower bound of the distance to the nearest interface) lets an engine make one "
            "query instead when the body's bounding sphere fits.\n\n"
            "| target | point query | ratio | per RHS (2000 points) | clearance | next interface | ratio |\n"
            "|---|---|---|---|---|---|---|\n",
@@ -155,7 +155,7 @@ int main(void)
         if (k == 0) base = mp;
         printf("| %s | %.1f ns | %.1f | %.1f us | %.1f ns | %.0f ns | %.0f |\n", rows[k].name, mp * 1e9, mp / base,
                2000 * mp * 1e6, mc * 1e9, mr * 1e9, mr / base);
-        wt_target_free(rows[k].t);
+        wt__target_free(rows[k].t);
     }
     printf("\n");
     return 0;

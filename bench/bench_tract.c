@@ -96,10 +96,10 @@ static int time_heart(int runs, double *wall, double *cpu)
     if (!tg) return -1;
     wt_error err = {0};
     wt_parser p;
-    wt_parser_init(&p, &err);
+    wt__parser_init(&p, &err);
     json_t *res = json_object();
     wt_heart_spec *h = NULL;
-    wt_heart_spec_parse(&p, NULL, res, &h);
+    wt__heart_spec_parse(&p, NULL, res, &h);
     json_decref(res);
     wt_tract t;
     memset(&t, 0, sizeof t);
@@ -118,16 +118,16 @@ static int time_heart(int runs, double *wall, double *cpu)
     for (int k = 0; k < runs; k++) {
         double w0 = bench_now(), c0 = bench_cpu_now();
         wt_bleeding *o = NULL;
-        wt_heart_run(h, &t, tg, &o, NULL);
+        wt__heart_run(h, &t, tg, &o, NULL);
         w[k] = bench_now() - w0;
         u[k] = bench_cpu_now() - c0;
-        wt_bleeding_free(o);
+        wt__bleeding_free(o);
     }
     *wall = bench_median(w, runs);
     *cpu = bench_median(u, runs);
     free(t.st);
-    wt_heart_spec_free(h);
-    wt_target_free(tg);
+    wt__heart_spec_free(h);
+    wt__target_free(tg);
     return 0;
 }
 

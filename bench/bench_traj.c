@@ -60,27 +60,27 @@ static int bench_solve(int wedge, long n_el, row *out)
         yaw = 0;
     }
     wt_body *b = NULL;
-    if (wt_body_create(&bs, &b, NULL) != WT_OK) return 0;
+    if (wt__body_create(&bs, &b, NULL) != WT_OK) return 0;
     wt_target_spec ts;
     memset(&ts, 0, sizeof ts);
     ts.n_layers = 1;
     ts.layers[0].material = *wt_material_find("gelatin-20");
     ts.layers[0].thickness = INFINITY;
     wt_target *tg = NULL;
-    wt_target_create(&ts, &tg, NULL);
+    wt__target_create(&ts, &tg, NULL);
     const wt_retard_ref *ref = wt_retard_ref_find(WT_RETARD_DEFAULT_REF);
     wt_traj_rigid rig;
-    wt_traj_rigid_of_body(b, &rig);
+    wt__traj_rigid_of_body(b, &rig);
     wt_traj_opts o;
-    wt_traj_opts_default(&o);
+    wt__traj_opts_default(&o);
     wt_traj_launch l = {wt_v3(0, 0, 0), wt_v3(1, 0, 0), wt_v3(0, 0, 0), v, yaw};
     double wall[RUNS], cpu[RUNS];
     wt_traj tr;
-    wt_traj_init(&tr);
+    wt__traj_init(&tr);
     int ok = 1;
     for (int k = 0; k < RUNS && ok; k++) {
         double t0 = bench_now(), c0 = bench_cpu_now();
-        ok = wt_traj6d_solve(&rig, tg, ref, wt_material_find("gelatin-20"), &o, &l, &tr, &out->st, NULL) == WT_OK;
+        ok = wt__traj6d_solve(&rig, tg, ref, wt_material_find("gelatin-20"), &o, &l, &tr, &out->st, NULL) == WT_OK;
         cpu[k] = bench_cpu_now() - c0;
         wall[k] = bench_now() - t0;
     }
@@ -89,9 +89,9 @@ static int bench_solve(int wedge, long n_el, row *out)
     out->n_el = rig.n_els;
     out->depth = tr.depth;
     out->angle = final_angle(&tr);
-    wt_traj_clear(&tr);
-    wt_target_free(tg);
-    wt_body_free(b);
+    wt__traj_clear(&tr);
+    wt__target_free(tg);
+    wt__body_free(b);
     return ok;
 }
 

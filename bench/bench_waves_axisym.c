@@ -99,9 +99,9 @@ static double time_modes(int runs)
     for (int r = 0; r < runs; r++) {
         wt_axisym_modes *md = NULL;
         double t0 = bench_now();
-        if (wt_axisym_modes_create(&G, 40, 20, 0, &md, NULL) != WT_OK) return -1;
+        if (wt__axisym_modes_create(&G, 40, 20, 0, &md, NULL) != WT_OK) return -1;
         t[r] = bench_now() - t0;
-        wt_axisym_modes_free(md);
+        wt__axisym_modes_free(md);
     }
     return bench_median(t, runs);
 }
@@ -112,9 +112,9 @@ static double time_modal(const wt_axisym_spec *s, int runs, wt_axisym_result **r
     double t[9];
     *res = NULL;
     for (int r = 0; r < runs; r++) {
-        wt_axisym_result_free(*res);
+        wt__axisym_result_free(*res);
         double t0 = bench_now();
-        if (wt_axisym_solve(s, res, NULL) != WT_OK) return -1;
+        if (wt__axisym_solve(s, res, NULL) != WT_OK) return -1;
         t[r] = bench_now() - t0;
     }
     return bench_median(t, runs);
@@ -168,7 +168,7 @@ int main(void)
     double tl = time_modal(&sl, runs, &rl);
     printf("| issue configuration, standard linear solid (tau_s = 10 us, tau_e = 5 us, exact) | %.4f | %.2f | - | - |\n", tl,
            tl / base);
-    wt_axisym_result_free(rl);
+    wt__axisym_result_free(rl);
     int MJ[][2] = {{40, 20}, {40, 40}, {40, 80}, {40, 160}};
     double err_modal[4];
     for (int i = 0; i < 4; i++) {
@@ -180,7 +180,7 @@ int main(void)
         err_modal[i] = es;
         printf("| modal %d x %d, pressure trapezoid, 8 rings | %.4f | %.2f | %.4f | %.4f |\n", MJ[i][0], MJ[i][1], t,
                t / base, eu, es);
-        wt_axisym_result_free(r);
+        wt__axisym_result_free(r);
     }
     int Ns[] = {10, 20, 40, 80};
     double err_fe[4], t_fe[4];
@@ -201,7 +201,7 @@ int main(void)
            "while the modal one grows as the mode count. The 40 x 20 expansion is the issue's benchmark size, not a "
            "converged one (docs/validation.md, waves_axisym section C).\n",
            err_modal[0], err_modal[2], err_fe[1], t_fe[1], err_fe[3], t_fe[3]);
-    wt_axisym_result_free(rv);
-    wt_axisym_result_free(ref);
+    wt__axisym_result_free(rv);
+    wt__axisym_result_free(ref);
     return 0;
 }

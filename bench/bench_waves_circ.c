@@ -34,19 +34,19 @@ static double galerkin_run(int nr, int nh, int transient, double *u0)
     for (int i = 0; i < NT; i++) t[i] = i * 1e-6;
     for (int m = 0; m < WT_CIRC_NF; m++) o[m] = buf[m];
     wt_circ_spec s;
-    wt_circ_spec_default(&s);
+    wt__circ_spec_default(&s);
     s.n_cos = 1, s.cos_order[0] = 2, s.cos_coef[0] = 0.5, s.n_radial = nr, s.n_harm = nh, s.keep_m1 = 1, s.enrich = 1;
     wt_circ *c = NULL;
-    wt_circ_create(&s, &c, NULL, NULL);
+    wt__circ_create(&s, &c, NULL, NULL);
     wt_waves_history h = {4, (double *)TH, (double *)FH};
     if (transient)
-        for (int k = 0; k < 3; k++) wt_circ_history(c, &h, s.r_inner, k * M_PI / 4, t, NT, o);
+        for (int k = 0; k < 3; k++) wt__circ_history(c, &h, s.r_inner, k * M_PI / 4, t, NT, o);
     else {
         double st[WT_CIRC_NF];
-        wt_circ_static(c, s.r_inner, 0, st);
+        wt__circ_static(c, s.r_inner, 0, st);
         *u0 = st[0];
     }
-    wt_circ_free(c);
+    wt__circ_free(c);
     return now() - t0;
 }
 
@@ -56,22 +56,22 @@ static double fe_run(int na, int nb, int transient, double *u0)
     for (int i = 0; i < NT; i++) t[i] = i * 1e-6;
     wt_fe2d_spec fs = {.geom = WT_FE_POLAR, .a0 = 0.00635, .a1 = 0.0762, .b0 = 0, .b1 = M_PI / 2, .na = na, .nb = nb, .grade = transient ? 3 : 20,
                     .E = 3.1e8, .nu = 0.48, .rho = 930, .ncos = 1, .order = {2}, .coef = {0.5}, .fix_v_b0 = 1, .fix_v_b1 = 1};
-    wt_fe2d *f = wt_fe2d_create(&fs);
-    int n = wt_fe2d_ndof(f), nna, nnb;
+    wt_fe2d *f = wt__fe2d_create(&fs);
+    int n = wt__fe2d_ndof(f), nna, nnb;
     double *F = calloc(n, sizeof(double)), *u = calloc(n, sizeof(double)), *out = malloc(sizeof(double) * 3 * 7 * NT);
-    wt_fe2d_pressure_a0(f, 1.0, F);
-    wt_fe2d_nodes(f, &nna, &nnb);
+    wt__fe2d_pressure_a0(f, 1.0, F);
+    wt__fe2d_nodes(f, &nna, &nnb);
     if (transient) {
         int ia[3] = {0, 0, 0}, ib[3] = {0, (nnb - 1) / 2, nnb - 1};
-        wt_fe2d_transient(f, F, 1.0, 4, TH, FH, 3, ia, ib, NT, t, 0.8, out);
+        wt__fe2d_transient(f, F, 1.0, 4, TH, FH, 3, ia, ib, NT, t, 0.8, out);
     } else {
         double o[7];
-        wt_fe2d_static(f, F, u);
-        wt_fe2d_fields(f, u, 0, 0, 1.0, o);
+        wt__fe2d_static(f, F, u);
+        wt__fe2d_fields(f, u, 0, 0, 1.0, o);
         *u0 = o[0];
     }
     free(F), free(u), free(out);
-    wt_fe2d_free(f);
+    wt__fe2d_free(f);
     return now() - t0;
 }
 
@@ -93,15 +93,15 @@ static double product_run(void)
 static double acoustic_run(int modal, int nr, int nz)
 {
     wt_acoustic_spec s;
-    wt_acoustic_spec_default(&s);
+    wt__acoustic_spec_default(&s);
     s.n_r = nr, s.n_z = nz;
     double th[4] = {0, 2e-6, 6e-6, 8e-6}, fh[4] = {0, 1, 1, 0}, r[6], z[6], t[81], out[6 * 81];
     wt_waves_history h = {4, th, fh};
     for (int k = 0; k < 6; k++) r[k] = (k % 3) * 0.45 * s.r_p, z[k] = k < 3 ? 0.5 * s.h : s.h;
     for (int i = 0; i < 81; i++) t[i] = i * 0.25e-6;
     double t0 = now();
-    if (modal) wt_acoustic_modal(&s, &h, 6, r, z, 81, t, out, NULL);
-    else wt_acoustic_fd(&s, &h, 6, r, z, 81, t, out, NULL, NULL);
+    if (modal) wt__acoustic_modal(&s, &h, 6, r, z, 81, t, out, NULL);
+    else wt__acoustic_fd(&s, &h, 6, r, z, 81, t, out, NULL, NULL);
     return now() - t0;
 }
 

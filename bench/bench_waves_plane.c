@@ -91,15 +91,15 @@ static tm2 modal(const cyl *c, size_t nmodes, h4 *out)
     tm2 t0 = tm_start(), bad = {-1, -1};
     wt_radial_def d = {WT_RADIAL_PLANE_STRAIN, WT_INNER_TRACTION, WT_OUTER_FREE, RP, c->nl, c->L, 0};
     wt_radial *s;
-    if (wt_radial_create(&d, &s, NULL) != WT_OK) return bad;
+    if (wt__radial_create(&d, &s, NULL) != WT_OK) return bad;
     wt_radial_load ld = {WT_LOAD_PRESSURE, 1.0, &TRAP, 0, 0, 0, WT_SLS_EXACT};
     wt_radial_hist h[3];
     for (int i = 0; i < 3; i++) {
         wt_radial_hist x = {RS[i], out[i].u, NULL, out[i].srr, out[i].stt, out[i].szz, NULL};
         h[i] = x;
     }
-    wt_status st = wt_radial_response(s, &ld, nmodes, t, NT, h, 3, NULL);
-    wt_radial_free(s);
+    wt_status st = wt__radial_response(s, &ld, nmodes, t, NT, h, 3, NULL);
+    wt__radial_free(s);
     return st == WT_OK ? tm_since(t0) : bad;
 }
 

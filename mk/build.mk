@@ -115,12 +115,15 @@ $(O)/%.o: %.c
 # The 6-DOF element loops may fuse multiply-adds (the AVX2 and AVX-512 clones have FMA).
 $(O)/solver/trajectory/traj6d.o: CFLAGS_SOLVER += -ffp-contract=fast
 
-$(LIBWT): $(SOLVER_OBJ)
+# Each library's exported names are checked against its API (mk/symbols.sh).
+$(LIBWT): $(SOLVER_OBJ) mk/symbols.sh
 	@mkdir -p $(dir $@)
-	rm -f $@ && ar rcs $@ $^
-$(LIBWTD): $(SERVER_OBJ)
+	rm -f $@ && ar rcs $@ $(SOLVER_OBJ)
+	@sh mk/symbols.sh wt $@ || { rm -f $@; exit 1; }
+$(LIBWTD): $(SERVER_OBJ) mk/symbols.sh
 	@mkdir -p $(dir $@)
-	rm -f $@ && ar rcs $@ $^
+	rm -f $@ && ar rcs $@ $(SERVER_OBJ)
+	@sh mk/symbols.sh wtd $@ || { rm -f $@; exit 1; }
 LIBWTD_IF := $(if $(SERVER_OBJ),$(LIBWTD))
 
 $(BIN)/wt: $(CLI_OBJ) $(LIBWT)

@@ -55,8 +55,8 @@ json_t *wt_result_json(const wt_result *r) { return r->root; }
 
 static json_t *retard_json(const wt_retard *r)
 {
-    return json_pack("{s:o,s:o,s:o}", "alpha_mps2", wt_json_number(r->alpha), "beta_per_s", wt_json_number(r->beta),
-                     "gamma_per_m", wt_json_number(r->gamma));
+    return json_pack("{s:o,s:o,s:o}", "alpha_mps2", wt__json_number(r->alpha), "beta_per_s", wt__json_number(r->beta),
+                     "gamma_per_m", wt__json_number(r->gamma));
 }
 
 /* The reference in use, fitted first when the case brings calibration points. */
@@ -67,7 +67,7 @@ static wt_status resolve_reference(const wt_case *c, wt_retard_ref *ref, json_t 
     wt_calib_result cr;
     double *resid = malloc(c->retard.n_cal * sizeof *resid);
     if (!resid) return wt_error_set(&pg->err, WT_ENOMEM, "", "out of memory");
-    wt_status s = wt_calib_fit(c->retard.cal_v, c->retard.cal_depth, NULL, c->retard.n_cal, &cr, resid, &pg->err);
+    wt_status s = wt__calib_fit(c->retard.cal_v, c->retard.cal_depth, NULL, c->retard.n_cal, &cr, resid, &pg->err);
     if (s == WT_OK) {
         ref->coef = cr.coef;
         ref->v_lo = ref->v_hi = c->retard.cal_v[0];
@@ -77,8 +77,8 @@ static wt_status resolve_reference(const wt_case *c, wt_retard_ref *ref, json_t 
         }
         json_t *cal = retard_json(&cr.coef);
         json_object_set_new(cal, "rms_residual_m", json_real(cr.rms_residual));
-        json_object_set_new(cal, "covariance", wt_json_mat3(cr.cov));
-        json_object_set_new(cal, "residual_m", wt_json_series(resid, c->retard.n_cal));
+        json_object_set_new(cal, "covariance", wt__json_mat3(cr.cov));
+        json_object_set_new(cal, "residual_m", wt__json_series(resid, c->retard.n_cal));
         json_object_set_new(sec, "calibration", cal);
     }
     free(resid);
@@ -88,12 +88,12 @@ static wt_status resolve_reference(const wt_case *c, wt_retard_ref *ref, json_t 
 static json_t *body_json(const wt_body *b)
 {
     double I[3][3];
-    wt_body_inertia(b, I);
+    wt__body_inertia(b, I);
     /* density is NaN (null) for the zero-thickness disc, whose volume is 0 */
-    return json_pack("{s:s,s:f,s:f,s:o,s:o,s:o,s:f}", "shape", wt_shape_names[wt_body_get_spec(b)->shape], "mass_kg",
-                     wt_body_mass(b), "volume_m3", wt_body_volume(b), "density_kgpm3", wt_json_number(wt_body_density(b)),
-                     "center_of_mass_m", wt_json_vec3(wt_body_center_of_mass(b)), "inertia_kgm2", wt_json_mat3(I),
-                     "presented_diameter_m", wt_body_presented_diameter(b));
+    return json_pack("{s:s,s:f,s:f,s:o,s:o,s:o,s:f}", "shape", wt__shape_names[wt__body_get_spec(b)->shape], "mass_kg",
+                     wt__body_mass(b), "volume_m3", wt__body_volume(b), "density_kgpm3", wt__json_number(wt__body_density(b)),
+                     "center_of_mass_m", wt__json_vec3(wt__body_center_of_mass(b)), "inertia_kgm2", wt__json_mat3(I),
+                     "presented_diameter_m", wt__body_presented_diameter(b));
 }
 
 static double threshold_of(const wt_threshold *t, wt_threshold_method m)
@@ -134,14 +134,14 @@ static wt_status traj_from_1d(const wt_traj1d *t1, const wt_case *c, const fligh
     tr->kinetic_energy_lost = 0.5 * m * (v0 * v0 - v_end * v_end);
     wt_traj_sample s;
     memset(&s, 0, sizeof s);
-    wt_traj_initial_rotation(dir, 0.0, s.rot);
+    wt__traj_initial_rotation(dir, 0.0, s.rot);
     for (size_t j = 0; j < t1->n; j++) {
         s.t = t1->t[j];
         s.x = wt_v3_axpy(t1->x[j], dir, tr->start);
         s.v = wt_v3_scale(dir, t1->v[j]);
         s.work = -0.5 * m * (v0 * v0 - t1->v[j] * t1->v[j]);
-        s.material = wt_target_material_index_at(f->tg, s.x);
-        if (wt_traj_push(tr, &s) != WT_OK) return WT_ENOMEM;
+        s.material = wt__target_material_index_at(f->tg, s.x);
+        if (wt__traj_push(tr, &s) != WT_OK) return WT_ENOMEM;
     }
     return WT_OK;
 }
@@ -155,19 +155,19 @@ static wt_status closed_form_record(const wt_case *c, const flight_1d *f, long s
     wt_traj1d own;
     wt_traj1d *sol = t1 ? t1 : &own;
     wt_status s =
-        wt_traj1d_solve(f->layers, f->n_layers, c->impact.velocity, c->model.stop_speed, samples, sol, err);
+        wt__traj1d_solve(f->layers, f->n_layers, c->impact.velocity, c->model.stop_speed, samples, sol, err);
     if (s == WT_OK) s = traj_from_1d(sol, c, f, tr);
-    if (!t1) wt_traj1d_clear(&own);
+    if (!t1) wt__traj1d_clear(&own);
     return s;
 }
 
 /* The first layer as a barrier (barrier.h): its perforation at normal incidence. */
 static json_t *barrier_json(const wt_material *mat, double h, double m, double area, double v)
 {
-    double vb = wt_barrier_perforation_velocity(mat, h, m, area);
+    double vb = wt__barrier_perforation_velocity(mat, h, m, area);
     return json_pack("{s:s,s:f,s:f,s:f,s:f,s:f,s:b}", "material", mat->name, "thickness_m", h, "pressure_pa",
-                     wt_barrier_pressure(mat), "energy_density_jpm2", wt_barrier_energy_density(mat, h),
-                     "perforation_velocity_mps", vb, "residual_velocity_mps", wt_barrier_residual_velocity(v, vb),
+                     wt__barrier_pressure(mat), "energy_density_jpm2", wt__barrier_energy_density(mat, h),
+                     "perforation_velocity_mps", vb, "residual_velocity_mps", wt__barrier_residual_velocity(v, vb),
                      "perforated_at_normal_incidence", v > vb);
 }
 
@@ -176,9 +176,9 @@ static wt_status run_engine(const wt_case *c, const wt_body *body, const wt_targ
                             wt_traj *tr, wt_progress *pg)
 {
     wt_traj_rigid rig;
-    wt_traj_rigid_of_body(body, &rig);
+    wt__traj_rigid_of_body(body, &rig);
     wt_traj_opts o;
-    wt_traj_opts_default(&o);
+    wt__traj_opts_default(&o);
     o.dof = c->model.dof;
     o.area_law = (wt_area_law)c->model.area_law;
     o.beta_scaling = c->retard.beta_scaling;
@@ -190,7 +190,7 @@ static wt_status run_engine(const wt_case *c, const wt_body *body, const wt_targ
     const double *im_p = c->impact.point, *im_d = c->impact.direction, *im_s = c->impact.spin;
     wt_traj_launch l = {wt_v3(im_p[0], im_p[1], im_p[2]), wt_v3(im_d[0], im_d[1], im_d[2]),
                         wt_v3(im_s[0], im_s[1], im_s[2]), c->impact.velocity, c->impact.yaw};
-    return wt_traj6d_solve(&rig, tg, ref, &c->retard.ref_target, &o, &l, tr, NULL, pg);
+    return wt__traj6d_solve(&rig, tg, ref, &c->retard.ref_target, &o, &l, tr, NULL, pg);
 }
 
 /* The 1-DOF model's layers: the target's regions along the line of flight from the point
@@ -203,20 +203,20 @@ static wt_status flight_layers(const wt_case *c, const wt_target *tg, const wt_r
 {
     wt_vec3 dir = wt_v3(c->impact.direction[0], c->impact.direction[1], c->impact.direction[2]);
     wt_vec3 point = wt_v3(c->impact.point[0], c->impact.point[1], c->impact.point[2]);
-    double s_in = wt_target_entry_distance(tg, point, dir);
+    double s_in = wt__target_entry_distance(tg, point, dir);
     if (!isfinite(s_in)) return wt_error_set(err, WT_EINVAL, "/impact/point", "the line of flight misses the target");
     *entry = wt_v3_axpy(s_in, dir, point);
     wt_target_segment seg[FLIGHT_MAX_SEGMENTS];
     size_t ns = 0;
-    wt_status s = wt_target_segments(tg, *entry, dir, INFINITY, seg, FLIGHT_MAX_SEGMENTS, &ns);
+    wt_status s = wt__target_segments(tg, *entry, dir, INFINITY, seg, FLIGHT_MAX_SEGMENTS, &ns);
     if (s == WT_ETOOBIG) s = WT_OK; /* the first FLIGHT_MAX_SEGMENTS are more than any flight reaches */
     if (s != WT_OK) return wt_error_set(err, s, "/target", "no material segments along the line of flight");
     *n = 0;
     for (size_t i = 0; i < ns && seg[i].index >= 0; i++) {
-        const wt_material *mat = wt_target_material(tg, (size_t)seg[i].index);
-        s = wt_retard_scale(ref, &c->retard.ref_target, m, D, mat, c->retard.beta_scaling, &layers[*n].coef, err);
+        const wt_material *mat = wt__target_material(tg, (size_t)seg[i].index);
+        s = wt__retard_scale(ref, &c->retard.ref_target, m, D, mat, c->retard.beta_scaling, &layers[*n].coef, err);
         if (s != WT_OK) return s;
-        if (mat->barrier) layers[*n].coef = (wt_retard){wt_barrier_pressure(mat) * 0.25 * M_PI * D * D / m, 0, 0};
+        if (mat->barrier) layers[*n].coef = (wt_retard){wt__barrier_pressure(mat) * 0.25 * M_PI * D * D / m, 0, 0};
         layers[*n].thickness = seg[i].s1 - seg[i].s0;
         region[(*n)++] = seg[i].index;
     }
@@ -251,7 +251,7 @@ static void put_section(json_t *root, wt_section_id id, json_t *sec)
 /* The waves section of the result from the stage's typed result. */
 static wt_status put_waves(json_t *root, const wt_waves_out *wo, const wt_waves_spec *spec, wt_progress *pg)
 {
-    json_t *sec = wt_waves_out_json(wo, spec);
+    json_t *sec = wt__waves_out_json(wo, spec);
     if (!sec) return wt_error_set(&pg->err, WT_ENOMEM, "/waves", "out of memory building the waves section");
     put_section(root, WT_SECTION_WAVES, sec);
     return WT_OK;
@@ -268,7 +268,7 @@ static wt_status run_tract(const wt_case *c, json_t *root, const wt_traj *tr, co
     wt_status s = WT_OK;
     wt_progress_stage(pg, 40, 85);
     if (penetrated) {
-        s = wt_cavity_run(c->cavity, tr, body, tg, &t, pg);
+        s = wt__cavity_run(c->cavity, tr, body, tg, &t, pg);
         if (s != WT_OK) return s;
     } else {
         empty_tract(c->cavity, tr, &empty);
@@ -276,27 +276,27 @@ static wt_status run_tract(const wt_case *c, json_t *root, const wt_traj *tr, co
     const wt_tract *use = penetrated ? t : &empty;
     json_t *why = penetrated ? json_null() : section_reason("no_penetration", no_pen);
     if (c->outputs & WT_OUT_TRACT) {
-        json_t *ts = wt_tract_to_json(use, tg);
+        json_t *ts = wt__tract_to_json(use, tg);
         json_object_set(ts, "reason", why);
         put_section(root, WT_SECTION_TRACT, ts);
     }
     wt_progress_stage(pg, 85, 92);
     if (c->outputs & WT_OUT_STRAIN) {
         wt_strain_out *so = NULL;
-        s = wt_strain_run(c->cavity->strain, use, &so, pg);
+        s = wt__strain_run(c->cavity->strain, use, &so, pg);
         if (s == WT_OK) {
-            json_t *ss = wt_strain_to_json(so);
+            json_t *ss = wt__strain_to_json(so);
             json_object_set(ss, "reason", why);
             put_section(root, WT_SECTION_STRAIN, ss);
         }
-        wt_strain_out_free(so);
+        wt__strain_out_free(so);
     }
     wt_progress_stage(pg, 92, 98);
     if (s == WT_OK && (c->outputs & WT_OUT_BLEEDING)) {
         wt_bleeding *b = NULL;
-        s = wt_heart_run(c->heart, use, tg, &b, pg);
+        s = wt__heart_run(c->heart, use, tg, &b, pg);
         if (s == WT_OK) {
-            json_t *bs = wt_bleeding_to_json(b);
+            json_t *bs = wt__bleeding_to_json(b);
             json_object_set_new(bs, "reason",
                                 !penetrated    ? json_incref(why)
                                 : b->n_walls ? json_null()
@@ -305,10 +305,10 @@ static wt_status run_tract(const wt_case *c, json_t *root, const wt_traj *tr, co
                                                                 "through the wall to the outside"));
             put_section(root, WT_SECTION_BLEEDING, bs);
         }
-        wt_bleeding_free(b);
+        wt__bleeding_free(b);
     }
     json_decref(why);
-    wt_tract_free(t);
+    wt__tract_free(t);
     return s;
 }
 
@@ -321,21 +321,21 @@ static json_t *segments_json(const wt_traj1d *t1, const wt_traj *tr, const wt_ta
     for (size_t i = 0; i < t1->n_cross; i++) {
         const wt_traj1d_crossing *x = &t1->cross[i];
         json_t *o = json_pack("{s:s,s:s,s:f,s:f,s:f,s:f,s:f,s:f}", "material",
-                              wt_target_material(tg, (size_t)region[i])->name, "region",
-                              wt_target_region_name(tg, (size_t)region[i]),
+                              wt__target_material(tg, (size_t)region[i])->name, "region",
+                              wt__target_region_name(tg, (size_t)region[i]),
                               "entry_depth_m", x->x_in, "exit_depth_m", x->x_out, "entry_velocity_mps", x->v_in,
                               "exit_velocity_mps", x->v_out, "entry_time_s", x->t_in, "exit_time_s", x->t_out);
         json_object_set_new(o, "coefficients", retard_json(&layers[i].coef));
-        if (wt_target_material(tg, (size_t)region[i])->barrier) json_object_set_new(o, "barrier", json_true());
+        if (wt__target_material(tg, (size_t)region[i])->barrier) json_object_set_new(o, "barrier", json_true());
         json_array_append_new(lay_json, o);
     }
     for (size_t i = 0; i < tr->n_cross; i++) {
         const wt_traj_crossing *x = &tr->cross[i];
-        const wt_material *mat = wt_target_material(tg, (size_t)x->material);
+        const wt_material *mat = wt__target_material(tg, (size_t)x->material);
         json_t *o = json_pack("{s:s,s:f,s:f,s:f,s:f,s:f,s:f}", "material", mat ? mat->name : "?", "entry_depth_m",
                               x->depth_in, "exit_depth_m", x->depth_out, "entry_velocity_mps", x->v_in,
                               "exit_velocity_mps", x->v_out, "entry_time_s", x->t_in, "exit_time_s", x->t_out);
-        const char *rn = wt_target_region_name(tg, (size_t)x->material);
+        const char *rn = wt__target_region_name(tg, (size_t)x->material);
         if (o && rn) json_object_set_new(o, "region", json_string(rn));
         if (o && mat && mat->barrier) json_object_set_new(o, "barrier", json_true());
         json_array_append_new(lay_json, o);
@@ -365,12 +365,12 @@ static wt_status run_projectile(const wt_case *c, json_t *root, wt_progress *pg)
     wt_traj1d t1;
     wt_traj tr;
     memset(&t1, 0, sizeof t1);
-    wt_traj_init(&tr);
+    wt__traj_init(&tr);
     wt_progress_stage(pg, 10, 20);
-    s = wt_body_create(&c->projectile, &body, &pg->err);
-    if (s == WT_OK) s = wt_target_create(&c->target, &tg, &pg->err);
+    s = wt__body_create(&c->projectile, &body, &pg->err);
+    if (s == WT_OK) s = wt__target_create(&c->target, &tg, &pg->err);
     if (s != WT_OK) goto done;
-    double m = wt_body_mass(body), D = wt_body_presented_diameter(body), rho_p = wt_body_density(body);
+    double m = wt__body_mass(body), D = wt__body_presented_diameter(body), rho_p = wt__body_density(body);
     if (c->outputs & WT_OUT_BODY) put_section(root, WT_SECTION_BODY, body_json(body));
 
     wt_traj1d_layer layers[FLIGHT_MAX_SEGMENTS];
@@ -380,9 +380,9 @@ static wt_status run_projectile(const wt_case *c, json_t *root, wt_progress *pg)
     s = flight_layers(c, tg, &ref, m, D, layers, region, &n_layers, &entry, &pg->err);
     if (s != WT_OK) goto done;
     wt_threshold thr;
-    const wt_material *first = wt_target_material(tg, (size_t)region[0]);
+    const wt_material *first = wt__target_material(tg, (size_t)region[0]);
     double e_ratio = first->fluid ? 0.0 : first->prop[WT_MP_E] / c->retard.ref_target.prop[WT_MP_E];
-    wt_threshold_compute(&layers[0].coef, D, rho_p, &c->retard.small_depth, e_ratio, &thr);
+    wt__threshold_compute(&layers[0].coef, D, rho_p, &c->retard.small_depth, e_ratio, &thr);
 
     wt_progress_stage(pg, 20, (c->outputs & (WT_OUT_TRACT | WT_OUT_STRAIN | WT_OUT_BLEEDING)) ? 40 : 90);
     const flight_1d f1 = {layers, n_layers, tg, entry, m, 0.5 * c->projectile.diameter};
@@ -394,7 +394,7 @@ static wt_status run_projectile(const wt_case *c, json_t *root, wt_progress *pg)
     if (s != WT_OK) goto done;
     wt_progress_report(pg, 1.0, "trajectory");
     double h0 = layers[0].thickness, area = 0.25 * M_PI * D * D;
-    double v_thr = first->barrier ? wt_barrier_perforation_velocity(first, h0, m, area)
+    double v_thr = first->barrier ? wt__barrier_perforation_velocity(first, h0, m, area)
                                   : threshold_of(&thr, c->retard.threshold_method);
     /* The closed form judges penetration by the threshold velocity; the engine by its own
      * flight, with the criterion behind the threshold (section 1.1.2: an indentation of one
@@ -405,21 +405,21 @@ static wt_status run_projectile(const wt_case *c, json_t *root, wt_progress *pg)
     if (below && tr.depth < h0) tr.outcome = WT_OUTCOME_NO_PENETRATION;
 
     json_t *pen = json_object();
-    wt_traj_summary_json(&tr, pen);
+    wt__traj_summary_json(&tr, pen);
     json_object_set_new(pen, "method", json_string(c->model.method == WT_METHOD_CLOSED_FORM ? "closed_form" : "surface"));
     if (!tr.n) { /* no samples asked for: the summary still has the end state */
         wt_vec3 end = wt_v3_axpy(tr.depth, tr.direction, tr.start);
-        json_object_set_new(pen, "final_position_m", wt_json_vec3(end));
-        json_object_set_new(pen, "final_axis", wt_json_vec3(tr.direction));
+        json_object_set_new(pen, "final_position_m", wt__json_vec3(end));
+        json_object_set_new(pen, "final_axis", wt__json_vec3(tr.direction));
     }
-    json_object_set_new(pen, "threshold_velocity_mps", wt_json_number(v_thr));
+    json_object_set_new(pen, "threshold_velocity_mps", wt__json_number(v_thr));
     if (first->barrier) json_object_set_new(pen, "barrier", barrier_json(first, h0, m, area, c->impact.velocity));
     json_object_set_new(pen, "threshold",
                         json_pack("{s:s,s:o,s:o,s:o,s:o}", "method",
                                   first->barrier ? "barrier" : methods[c->retard.threshold_method],
-                                  "static_limit_mps", wt_json_number(thr.static_limit), "law_inverse_mps",
-                                  wt_json_number(thr.law_inverse), "small_depth_mps", wt_json_number(thr.small_depth),
-                                  "sigma_c_pa", wt_json_number(thr.sigma_c)));
+                                  "static_limit_mps", wt__json_number(thr.static_limit), "law_inverse_mps",
+                                  wt__json_number(thr.law_inverse), "small_depth_mps", wt__json_number(thr.small_depth),
+                                  "sigma_c_pa", wt__json_number(thr.sigma_c)));
     json_object_set_new(pen, "kinetic_energy_j", json_real(0.5 * m * c->impact.velocity * c->impact.velocity));
     json_object_set_new(pen, "layers", segments_json(&t1, &tr, tg, region, layers));
     put_section(root, WT_SECTION_PENETRATION, pen);
@@ -427,14 +427,14 @@ static wt_status run_projectile(const wt_case *c, json_t *root, wt_progress *pg)
     for (size_t i = 0; i < n_layers; i++) extent += layers[i].thickness;
     wt_validity val = {c->impact.velocity, ref.v_lo, ref.v_hi, D, ref.diameter, rho_p, ref.projectile_density,
                        tr.depth, extent};
-    wt_warnings_validity(&val, json_object_get(root, "warnings"));
-    if (c->outputs & WT_OUT_TRAJECTORY) put_section(root, WT_SECTION_TRAJECTORY, wt_traj_to_json(&tr, tg));
+    wt__warnings_validity(&val, json_object_get(root, "warnings"));
+    if (c->outputs & WT_OUT_TRAJECTORY) put_section(root, WT_SECTION_TRAJECTORY, wt__traj_to_json(&tr, tg));
     if (c->waves && c->waves->from_trajectory && (c->outputs & WT_OUT_WAVES)) {
         /* the stress waves driven by this trajectory (solver/waves/waves_axisym.c): the engine's
          * record as it is, or a copy of the closed-form solution sampled finely enough for the
          * microseconds of the waves */
         wt_traj trw;
-        wt_traj_init(&trw);
+        wt__traj_init(&trw);
         const wt_traj *drive = &tr;
         if (c->model.method == WT_METHOD_CLOSED_FORM) {
             s = closed_form_record(c, &f1, 20000, NULL, &trw, &pg->err);
@@ -442,15 +442,15 @@ static wt_status run_projectile(const wt_case *c, json_t *root, wt_progress *pg)
         }
         wt_waves_out *wo = NULL;
         wt_progress_stage(pg, 90, 99);
-        if (s == WT_OK) s = wt_waves_run_trajectory(c->waves, drive, body, pg, &wo);
+        if (s == WT_OK) s = wt__waves_run_trajectory(c->waves, drive, body, pg, &wo);
         if (s == WT_OK) s = put_waves(root, wo, c->waves, pg);
-        wt_waves_out_free(wo);
-        wt_traj_clear(&trw);
+        wt__waves_out_free(wo);
+        wt__traj_clear(&trw);
     }
     if (c->outputs & (WT_OUT_TRACT | WT_OUT_STRAIN | WT_OUT_BLEEDING)) {
         /* the tract needs a dense trajectory: re-sample the closed form when the record is short */
         wt_traj dense;
-        wt_traj_init(&dense);
+        wt__traj_init(&dense);
         const wt_traj *use = &tr;
         if (s == WT_OK && c->model.method == WT_METHOD_CLOSED_FORM && tr.n < TRACT_SAMPLES &&
             tr.outcome != WT_OUTCOME_NO_PENETRATION) {
@@ -459,14 +459,14 @@ static wt_status run_projectile(const wt_case *c, json_t *root, wt_progress *pg)
             use = &dense;
         }
         if (s == WT_OK) s = run_tract(c, root, use, body, tg, pg);
-        wt_traj_clear(&dense);
+        wt__traj_clear(&dense);
         if (s != WT_OK) goto done;
     }
 done:
-    wt_traj_clear(&tr);
-    wt_traj1d_clear(&t1);
-    wt_target_free(tg);
-    wt_body_free(body);
+    wt__traj_clear(&tr);
+    wt__traj1d_clear(&t1);
+    wt__target_free(tg);
+    wt__body_free(body);
     return s;
 }
 
@@ -493,9 +493,9 @@ wt_status wt_run(const wt_case *c, wt_result **out, wt_progress *pg)
     if (s == WT_OK && c->waves && !c->waves->from_trajectory && (c->outputs & WT_OUT_WAVES)) {
         wt_waves_out *wo = NULL;
         wt_progress_stage(pg, c->has_projectile ? 90 : 0, 99);
-        s = wt_waves_run(c->waves, pg, &wo);
+        s = wt__waves_run(c->waves, pg, &wo);
         if (s == WT_OK) s = put_waves(root, wo, c->waves, pg);
-        wt_waves_out_free(wo);
+        wt__waves_out_free(wo);
     }
     if (s == WT_OK) s = wt_progress_check(pg);
     if (s != WT_OK) {

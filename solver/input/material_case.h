@@ -11,7 +11,7 @@
  * {"material": "gelatin-20", "E": "...", ...} whose properties override the library entry's
  * (an object without "material" must give density). key names the member of obj holding it.
  * The resolved form (all properties in SI) is written to res[key]. */
-wt_status wt_material_parse(wt_parser *p, json_t *obj, const char *key, const char *dflt, wt_material *out,
+wt_status wt__material_parse(wt_parser *p, json_t *obj, const char *key, const char *dflt, wt_material *out,
                             json_t *res);
 
 #endif

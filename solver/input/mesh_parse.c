@@ -81,8 +81,8 @@ char *wt_base64_encode(const void *buf, size_t n)
 static wt_status read_arrays(wt_parser *p, json_t *m, double scale, wt_mesh **out)
 {
     json_t *va, *ta;
-    wt_status s = wt_parse_array(p, m, "vertices", WT_P_REQUIRED, 4, 3 * (size_t)WT_MESH_MAX_TRIANGLES, &va);
-    if (s == WT_OK) s = wt_parse_array(p, m, "triangles", WT_P_REQUIRED, 4, WT_MESH_MAX_TRIANGLES, &ta);
+    wt_status s = wt__parse_array(p, m, "vertices", WT_P_REQUIRED, 4, 3 * (size_t)WT_MESH_MAX_TRIANGLES, &va);
+    if (s == WT_OK) s = wt__parse_array(p, m, "triangles", WT_P_REQUIRED, 4, WT_MESH_MAX_TRIANGLES, &ta);
     if (s != WT_OK) return s;
     size_t nv = json_array_size(va), nt = json_array_size(ta);
     double (*v)[3] = malloc(nv * sizeof *v);
@@ -90,46 +90,46 @@ static wt_status read_arrays(wt_parser *p, json_t *m, double scale, wt_mesh **ou
     if (!v || !t) {
         free(v);
         free(t);
-        return wt_parser_fail(p, NULL, WT_ENOMEM, "out of memory");
+        return wt__parser_fail(p, NULL, WT_ENOMEM, "out of memory");
     }
-    wt_parser_push(p, "vertices");
+    wt__parser_push(p, "vertices");
     for (size_t i = 0; i < nv && s == WT_OK; i++) {
         json_t *e = json_array_get(va, i);
-        wt_parser_push_index(p, i);
+        wt__parser_push_index(p, i);
         if (!json_is_array(e) || json_array_size(e) != 3)
-            s = wt_parser_fail(p, NULL, WT_EINVAL, "must be an array of three numbers [x, y, z]");
+            s = wt__parser_fail(p, NULL, WT_EINVAL, "must be an array of three numbers [x, y, z]");
         for (size_t k = 0; k < 3 && s == WT_OK; k++) {
             json_t *x = json_array_get(e, k);
             if (!json_is_number(x) || !isfinite(json_number_value(x))) {
-                wt_parser_push_index(p, k);
-                s = wt_parser_fail(p, NULL, WT_EINVAL, "must be a finite number");
-                wt_parser_pop(p);
+                wt__parser_push_index(p, k);
+                s = wt__parser_fail(p, NULL, WT_EINVAL, "must be a finite number");
+                wt__parser_pop(p);
             } else {
                 v[i][k] = json_number_value(x);
             }
         }
-        wt_parser_pop(p);
+        wt__parser_pop(p);
     }
-    wt_parser_pop(p);
-    wt_parser_push(p, "triangles");
+    wt__parser_pop(p);
+    wt__parser_push(p, "triangles");
     for (size_t i = 0; i < nt && s == WT_OK; i++) {
         json_t *e = json_array_get(ta, i);
-        wt_parser_push_index(p, i);
+        wt__parser_push_index(p, i);
         if (!json_is_array(e) || json_array_size(e) != 3)
-            s = wt_parser_fail(p, NULL, WT_EINVAL, "must be an array of three vertex indices [i, j, k]");
+            s = wt__parser_fail(p, NULL, WT_EINVAL, "must be an array of three vertex indices [i, j, k]");
         for (size_t k = 0; k < 3 && s == WT_OK; k++) {
             json_t *x = json_array_get(e, k);
             if (!json_is_integer(x) || json_integer_value(x) < 0 || (size_t)json_integer_value(x) >= nv) {
-                wt_parser_push_index(p, k);
-                s = wt_parser_fail(p, NULL, WT_EINVAL, "must be a vertex index from 0 to %zu", nv - 1);
-                wt_parser_pop(p);
+                wt__parser_push_index(p, k);
+                s = wt__parser_fail(p, NULL, WT_EINVAL, "must be a vertex index from 0 to %zu", nv - 1);
+                wt__parser_pop(p);
             } else {
                 t[i][k] = (unsigned)json_integer_value(x);
             }
         }
-        wt_parser_pop(p);
+        wt__parser_pop(p);
     }
-    wt_parser_pop(p);
+    wt__parser_pop(p);
     if (s == WT_OK) s = wt_mesh_create(nv, (const double (*)[3])v, nt, (const unsigned (*)[3])t, scale, out, p->err);
     free(v);
     free(t);
@@ -150,37 +150,37 @@ static json_t *resolved(const wt_mesh *m)
     return r;
 }
 
-wt_status wt_mesh_parse(wt_parser *p, json_t *obj, const char *key, wt_mesh **out, json_t *res)
+wt_status wt__mesh_parse(wt_parser *p, json_t *obj, const char *key, wt_mesh **out, json_t *res)
 {
     static const char *const keys[] = {"stl_base64", "vertices", "triangles", "unit", NULL};
     *out = NULL;
     json_t *m;
-    wt_status s = wt_parse_object(p, obj, key, WT_P_REQUIRED, &m);
+    wt_status s = wt__parse_object(p, obj, key, WT_P_REQUIRED, &m);
     if (s != WT_OK) return s;
-    wt_parser_push(p, key);
-    s = wt_parse_check_keys(p, m, keys);
+    wt__parser_push(p, key);
+    s = wt__parse_check_keys(p, m, keys);
     char unit[32];
     double scale = 1;
-    if (s == WT_OK) s = wt_parse_string(p, m, "unit", "m", unit, sizeof unit, NULL);
+    if (s == WT_OK) s = wt__parse_string(p, m, "unit", "m", unit, sizeof unit, NULL);
     if (s == WT_OK) {
         char why[160];
         wt_status us = wt_unit_factor(unit, WT_DIM_LENGTH, &scale, why, sizeof why);
-        if (us != WT_OK) s = wt_parser_fail(p, "unit", us, "%s", why);
+        if (us != WT_OK) s = wt__parser_fail(p, "unit", us, "%s", why);
     }
     json_t *b64 = json_object_get(m, "stl_base64");
     int arrays = json_object_get(m, "vertices") || json_object_get(m, "triangles");
     if (s == WT_OK && b64 && arrays)
-        s = wt_parser_fail(p, "stl_base64", WT_EINVAL, "give either stl_base64 or vertices and triangles, not both");
+        s = wt__parser_fail(p, "stl_base64", WT_EINVAL, "give either stl_base64 or vertices and triangles, not both");
     if (s == WT_OK && !b64 && !arrays)
-        s = wt_parser_fail(p, NULL, WT_EINVAL, "needs stl_base64, or vertices and triangles");
+        s = wt__parser_fail(p, NULL, WT_EINVAL, "needs stl_base64, or vertices and triangles");
     if (s == WT_OK && b64) {
         if (!json_is_string(b64)) {
-            s = wt_parser_fail(p, "stl_base64", WT_EINVAL, "must be a string (base64 of an STL file)");
+            s = wt__parser_fail(p, "stl_base64", WT_EINVAL, "must be a string (base64 of an STL file)");
         } else {
             unsigned char *stl;
             size_t len, bad = wt_base64_decode(json_string_value(b64), json_string_length(b64), &stl, &len);
             if (bad)
-                s = wt_parser_fail(p, "stl_base64", WT_EPARSE, "is not valid base64 (at character %zu)", bad);
+                s = wt__parser_fail(p, "stl_base64", WT_EPARSE, "is not valid base64 (at character %zu)", bad);
             else
                 s = wt_mesh_from_stl(stl, len, scale, out, p->err);
             free(stl);
@@ -188,7 +188,7 @@ wt_status wt_mesh_parse(wt_parser *p, json_t *obj, const char *key, wt_mesh **ou
     } else if (s == WT_OK) {
         s = read_arrays(p, m, scale, out);
     }
-    wt_parser_pop(p);
+    wt__parser_pop(p);
     if (s != WT_OK) {
         wt_mesh_free(*out);
         *out = NULL;

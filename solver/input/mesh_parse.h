@@ -25,6 +25,6 @@
 /* Reads member key of obj (the parser's current path is obj's). *out is a new mesh owned by the
  * caller (wt_mesh_free), NULL on error; the resolved form is stored in res[key] (res may be
  * NULL). Errors: WT_EINVAL / WT_EPARSE / WT_ETOOBIG / WT_EUNIT with the field's JSON pointer. */
-wt_status wt_mesh_parse(wt_parser *p, json_t *obj, const char *key, wt_mesh **out, json_t *res);
+wt_status wt__mesh_parse(wt_parser *p, json_t *obj, const char *key, wt_mesh **out, json_t *res);
 
 #endif

@@ -5,7 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
-void wt_parser_init(wt_parser *p, wt_error *err)
+void wt__parser_init(wt_parser *p, wt_error *err)
 {
     memset(p, 0, sizeof *p);
     p->err = err;
@@ -25,7 +25,7 @@ static void append(wt_parser *p, const char *s)
     p->path[p->len] = 0;
 }
 
-void wt_parser_push(wt_parser *p, const char *key)
+void wt__parser_push(wt_parser *p, const char *key)
 {
     if (p->depth < (int)(sizeof p->stack / sizeof p->stack[0])) p->stack[p->depth] = p->len;
     p->depth++;
@@ -36,14 +36,14 @@ void wt_parser_push(wt_parser *p, const char *key)
     append(p, key);
 }
 
-void wt_parser_push_index(wt_parser *p, size_t i)
+void wt__parser_push_index(wt_parser *p, size_t i)
 {
     char buf[24];
     snprintf(buf, sizeof buf, "%zu", i);
-    wt_parser_push(p, buf);
+    wt__parser_push(p, buf);
 }
 
-void wt_parser_pop(wt_parser *p)
+void wt__parser_pop(wt_parser *p)
 {
     if (p->depth <= 0) return;
     p->depth--;
@@ -56,13 +56,13 @@ void wt_parser_pop(wt_parser *p)
 static wt_status vfail(wt_parser *p, const char *key, wt_status s, const char *fmt, va_list ap)
 {
     if (!p->err || p->err->status != WT_OK) return s;
-    if (key) wt_parser_push(p, key);
+    if (key) wt__parser_push(p, key);
     wt_error_vset(p->err, s, p->path, fmt, ap);
-    if (key) wt_parser_pop(p);
+    if (key) wt__parser_pop(p);
     return s;
 }
 
-wt_status wt_parser_fail(wt_parser *p, const char *key, wt_status s, const char *fmt, ...)
+wt_status wt__parser_fail(wt_parser *p, const char *key, wt_status s, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -93,7 +93,7 @@ static size_t edit_distance(const char *a, const char *b)
     return row[lb];
 }
 
-const char *wt_parse_suggest(const char *word, const char *const *cands)
+const char *wt__parse_suggest(const char *word, const char *const *cands)
 {
     const char *best = NULL;
     size_t best_d = (size_t)-1;
@@ -109,9 +109,9 @@ const char *wt_parse_suggest(const char *word, const char *const *cands)
     return best_d <= limit ? best : NULL;
 }
 
-wt_status wt_parse_check_keys(wt_parser *p, json_t *obj, const char *const *allowed)
+wt_status wt__parse_check_keys(wt_parser *p, json_t *obj, const char *const *allowed)
 {
-    if (!json_is_object(obj)) return wt_parser_fail(p, NULL, WT_EINVAL, "must be an object");
+    if (!json_is_object(obj)) return wt__parser_fail(p, NULL, WT_EINVAL, "must be an object");
     const char *key;
     json_t *v;
     json_object_foreach(obj, key, v) {
@@ -122,38 +122,38 @@ wt_status wt_parse_check_keys(wt_parser *p, json_t *obj, const char *const *allo
                 break;
             }
         if (known) continue;
-        const char *near = wt_parse_suggest(key, allowed);
-        if (near) return wt_parser_fail(p, key, WT_EINVAL, "unknown field '%s' (did you mean '%s'?)", key, near);
-        return wt_parser_fail(p, key, WT_EINVAL, "unknown field '%s'", key);
+        const char *near = wt__parse_suggest(key, allowed);
+        if (near) return wt__parser_fail(p, key, WT_EINVAL, "unknown field '%s' (did you mean '%s'?)", key, near);
+        return wt__parser_fail(p, key, WT_EINVAL, "unknown field '%s'", key);
     }
     return WT_OK;
 }
 
-wt_status wt_parse_enter(wt_parser *p, json_t *obj, const char *key, unsigned flags, const char *const *allowed,
+wt_status wt__parse_enter(wt_parser *p, json_t *obj, const char *key, unsigned flags, const char *const *allowed,
                          json_t *res, json_t **sub, json_t **res_sub)
 {
     *res_sub = NULL;
-    wt_status s = wt_parse_object(p, obj, key, flags, sub);
+    wt_status s = wt__parse_object(p, obj, key, flags, sub);
     if (s != WT_OK) return s;
     if (res) {
         *res_sub = json_object();
-        if (!*res_sub) return wt_parser_fail(p, key, WT_ENOMEM, "out of memory");
+        if (!*res_sub) return wt__parser_fail(p, key, WT_ENOMEM, "out of memory");
         json_object_set_new(res, key, *res_sub);
     }
-    wt_parser_push(p, key);
-    if (*sub && (s = wt_parse_check_keys(p, *sub, allowed)) != WT_OK) wt_parser_pop(p);
+    wt__parser_push(p, key);
+    if (*sub && (s = wt__parse_check_keys(p, *sub, allowed)) != WT_OK) wt__parser_pop(p);
     return s;
 }
 
-void wt_res_real(json_t *res, const char *key, double v)
+void wt__res_real(json_t *res, const char *key, double v)
 {
     if (res && isfinite(v)) json_object_set_new(res, key, json_real(v));
 }
 
-void wt_res_quantity(json_t *res, const char *key, wt_dim dim, double v)
+void wt__res_quantity(json_t *res, const char *key, wt_dim dim, double v)
 {
     if (dim != WT_DIM_ANGLE) {
-        wt_res_real(res, key, v);
+        wt__res_real(res, key, v);
         return;
     }
     if (!res || !isfinite(v)) return;
@@ -163,7 +163,7 @@ void wt_res_quantity(json_t *res, const char *key, wt_dim dim, double v)
     json_object_set_new(res, key, json_string(text));
 }
 
-void wt_res_vec3(json_t *res, const char *key, const double v[3])
+void wt__res_vec3(json_t *res, const char *key, const double v[3])
 {
     if (!res) return;
     json_object_set_new(res, key, json_pack("[fff]", v[0], v[1], v[2]));
@@ -186,10 +186,10 @@ static const char *example_unit(wt_dim dim)
 
 static wt_status check_flags(wt_parser *p, const char *key, double v, unsigned flags)
 {
-    if ((flags & WT_P_POSITIVE) && !(v > 0)) return wt_parser_fail(p, key, WT_ERANGE, "must be greater than zero");
-    if ((flags & WT_P_NONNEG) && !(v >= 0)) return wt_parser_fail(p, key, WT_ERANGE, "must not be negative");
+    if ((flags & WT_P_POSITIVE) && !(v > 0)) return wt__parser_fail(p, key, WT_ERANGE, "must be greater than zero");
+    if ((flags & WT_P_NONNEG) && !(v >= 0)) return wt__parser_fail(p, key, WT_ERANGE, "must not be negative");
     if ((flags & WT_P_FRACTION) && !(v >= 0 && v <= 1))
-        return wt_parser_fail(p, key, WT_ERANGE, "must be between 0 and 1");
+        return wt__parser_fail(p, key, WT_ERANGE, "must be between 0 and 1");
     return WT_OK;
 }
 
@@ -198,19 +198,19 @@ static wt_status read_quantity(wt_parser *p, const char *key, json_t *v, wt_dim 
     double x;
     if (json_is_integer(v) || json_is_real(v)) {
         x = json_number_value(v);
-        if (!isfinite(x)) return wt_parser_fail(p, key, WT_ERANGE, "must be a finite number");
+        if (!isfinite(x)) return wt__parser_fail(p, key, WT_ERANGE, "must be a finite number");
         /* a bare number would be radians, which nobody means by "yaw": 2 is not 2 deg */
         if (dim == WT_DIM_ANGLE)
-            return wt_parser_fail(p, key, WT_EUNIT, "an angle needs its unit: write \"%g deg\" (or \"%g rad\" for "
+            return wt__parser_fail(p, key, WT_EUNIT, "an angle needs its unit: write \"%g deg\" (or \"%g rad\" for "
                                   "%.4g deg)", x, x, x * 180.0 / M_PI);
     } else if (json_is_string(v)) {
         char why[160];
         wt_status s = wt_quantity_parse(json_string_value(v), dim, &x, why, sizeof why);
-        if (s != WT_OK) return wt_parser_fail(p, key, s, "%s", why);
+        if (s != WT_OK) return wt__parser_fail(p, key, s, "%s", why);
     } else {
         const char *ex = example_unit(dim);
-        if (dim == WT_DIM_NONE) return wt_parser_fail(p, key, WT_EINVAL, "must be a number");
-        return wt_parser_fail(p, key, WT_EINVAL, "must be a %s: a number in %s or a string with a unit%s%s",
+        if (dim == WT_DIM_NONE) return wt__parser_fail(p, key, WT_EINVAL, "must be a number");
+        return wt__parser_fail(p, key, WT_EINVAL, "must be a %s: a number in %s or a string with a unit%s%s",
                               wt_dim_name(dim), wt_dim_si_unit(dim), ex ? " such as " : "", ex ? ex : "");
     }
     wt_status s = check_flags(p, key, x, flags);
@@ -219,39 +219,39 @@ static wt_status read_quantity(wt_parser *p, const char *key, json_t *v, wt_dim 
     return WT_OK;
 }
 
-wt_status wt_parse_quantity(wt_parser *p, json_t *obj, const char *key, wt_dim dim, unsigned flags,
+wt_status wt__parse_quantity(wt_parser *p, json_t *obj, const char *key, wt_dim dim, unsigned flags,
                             double dflt, double *out, json_t *res)
 {
     json_t *v = json_object_get(obj, key);
     if (!v) {
-        if (flags & WT_P_REQUIRED) return wt_parser_fail(p, key, WT_EINVAL, "is required");
+        if (flags & WT_P_REQUIRED) return wt__parser_fail(p, key, WT_EINVAL, "is required");
         *out = dflt;
-        wt_res_quantity(res, key, dim, dflt);
+        wt__res_quantity(res, key, dim, dflt);
         return WT_OK;
     }
     wt_status s = read_quantity(p, key, v, dim, flags, out);
-    if (s == WT_OK) wt_res_quantity(res, key, dim, *out);
+    if (s == WT_OK) wt__res_quantity(res, key, dim, *out);
     return s;
 }
 
-wt_status wt_parse_quantity_value(wt_parser *p, json_t *v, wt_dim dim, unsigned flags, double *out)
+wt_status wt__parse_quantity_value(wt_parser *p, json_t *v, wt_dim dim, unsigned flags, double *out)
 {
     return read_quantity(p, NULL, v, dim, flags, out);
 }
 
-wt_status wt_parse_int(wt_parser *p, json_t *obj, const char *key, unsigned flags, long lo, long hi,
+wt_status wt__parse_int(wt_parser *p, json_t *obj, const char *key, unsigned flags, long lo, long hi,
                        long dflt, long *out, json_t *res)
 {
     json_t *v = json_object_get(obj, key);
     if (!v) {
-        if (flags & WT_P_REQUIRED) return wt_parser_fail(p, key, WT_EINVAL, "is required");
+        if (flags & WT_P_REQUIRED) return wt__parser_fail(p, key, WT_EINVAL, "is required");
         *out = dflt;
         if (res) json_object_set_new(res, key, json_integer(dflt));
         return WT_OK;
     }
-    if (!json_is_integer(v)) return wt_parser_fail(p, key, WT_EINVAL, "must be an integer");
+    if (!json_is_integer(v)) return wt__parser_fail(p, key, WT_EINVAL, "must be an integer");
     json_int_t x = json_integer_value(v);
-    if (x < lo || x > hi) return wt_parser_fail(p, key, WT_ERANGE, "must be between %ld and %ld", lo, hi);
+    if (x < lo || x > hi) return wt__parser_fail(p, key, WT_ERANGE, "must be between %ld and %ld", lo, hi);
     *out = (long)x;
     if (res) json_object_set_new(res, key, json_integer(x));
     return WT_OK;
@@ -268,19 +268,19 @@ static void join_names(char *buf, size_t n, const char *const *names)
     }
 }
 
-wt_status wt_parse_enum(wt_parser *p, json_t *obj, const char *key, const char *const *names, int dflt,
+wt_status wt__parse_enum(wt_parser *p, json_t *obj, const char *key, const char *const *names, int dflt,
                         int *out, json_t *res)
 {
     json_t *v = json_object_get(obj, key);
     if (!v) {
-        if (dflt < 0) return wt_parser_fail(p, key, WT_EINVAL, "is required");
+        if (dflt < 0) return wt__parser_fail(p, key, WT_EINVAL, "is required");
         *out = dflt;
         if (res) json_object_set_new(res, key, json_string(names[dflt]));
         return WT_OK;
     }
     char list[400];
     join_names(list, sizeof list, names);
-    if (!json_is_string(v)) return wt_parser_fail(p, key, WT_EINVAL, "must be one of %s", list);
+    if (!json_is_string(v)) return wt__parser_fail(p, key, WT_EINVAL, "must be one of %s", list);
     const char *s = json_string_value(v);
     for (int i = 0; names[i]; i++)
         if (strcmp(names[i], s) == 0) {
@@ -288,103 +288,103 @@ wt_status wt_parse_enum(wt_parser *p, json_t *obj, const char *key, const char *
             if (res) json_object_set_new(res, key, json_string(names[i]));
             return WT_OK;
         }
-    const char *near = wt_parse_suggest(s, names);
-    if (near) return wt_parser_fail(p, key, WT_EINVAL, "unknown value '%s' (did you mean '%s'?)", s, near);
-    return wt_parser_fail(p, key, WT_EINVAL, "unknown value '%s': must be one of %s", s, list);
+    const char *near = wt__parse_suggest(s, names);
+    if (near) return wt__parser_fail(p, key, WT_EINVAL, "unknown value '%s' (did you mean '%s'?)", s, near);
+    return wt__parser_fail(p, key, WT_EINVAL, "unknown value '%s': must be one of %s", s, list);
 }
 
-wt_status wt_parse_string(wt_parser *p, json_t *obj, const char *key, const char *dflt, char *out,
+wt_status wt__parse_string(wt_parser *p, json_t *obj, const char *key, const char *dflt, char *out,
                           size_t outsz, json_t *res)
 {
     json_t *v = json_object_get(obj, key);
     const char *s;
     if (!v) {
-        if (!dflt) return wt_parser_fail(p, key, WT_EINVAL, "is required");
+        if (!dflt) return wt__parser_fail(p, key, WT_EINVAL, "is required");
         s = dflt;
     } else {
-        if (!json_is_string(v)) return wt_parser_fail(p, key, WT_EINVAL, "must be a string");
+        if (!json_is_string(v)) return wt__parser_fail(p, key, WT_EINVAL, "must be a string");
         s = json_string_value(v);
-        if (strlen(s) >= outsz) return wt_parser_fail(p, key, WT_ETOOBIG, "is longer than %zu bytes", outsz - 1);
+        if (strlen(s) >= outsz) return wt__parser_fail(p, key, WT_ETOOBIG, "is longer than %zu bytes", outsz - 1);
         if (memchr(s, 0, json_string_length(v)) != NULL)
-            return wt_parser_fail(p, key, WT_EINVAL, "must not contain NUL");
+            return wt__parser_fail(p, key, WT_EINVAL, "must not contain NUL");
     }
     snprintf(out, outsz, "%s", s);
     if (res) json_object_set_new(res, key, json_string(out));
     return WT_OK;
 }
 
-wt_status wt_parse_bool(wt_parser *p, json_t *obj, const char *key, int dflt, int *out, json_t *res)
+wt_status wt__parse_bool(wt_parser *p, json_t *obj, const char *key, int dflt, int *out, json_t *res)
 {
     json_t *v = json_object_get(obj, key);
     if (!v) {
-        if (dflt < 0) return wt_parser_fail(p, key, WT_EINVAL, "is required");
+        if (dflt < 0) return wt__parser_fail(p, key, WT_EINVAL, "is required");
         *out = dflt;
     } else {
-        if (!json_is_boolean(v)) return wt_parser_fail(p, key, WT_EINVAL, "must be true or false");
+        if (!json_is_boolean(v)) return wt__parser_fail(p, key, WT_EINVAL, "must be true or false");
         *out = json_is_true(v);
     }
     if (res) json_object_set_new(res, key, json_boolean(*out));
     return WT_OK;
 }
 
-wt_status wt_parse_vec3(wt_parser *p, json_t *obj, const char *key, wt_dim dim, unsigned flags,
+wt_status wt__parse_vec3(wt_parser *p, json_t *obj, const char *key, wt_dim dim, unsigned flags,
                         const double *dflt, double out[3], json_t *res)
 {
     json_t *v = json_object_get(obj, key);
     if (!v) {
-        if (!dflt) return wt_parser_fail(p, key, WT_EINVAL, "is required");
+        if (!dflt) return wt__parser_fail(p, key, WT_EINVAL, "is required");
         memcpy(out, dflt, 3 * sizeof out[0]);
-        wt_res_vec3(res, key, out);
+        wt__res_vec3(res, key, out);
         return WT_OK;
     }
     if (!json_is_array(v) || json_array_size(v) != 3)
-        return wt_parser_fail(p, key, WT_EINVAL, "must be an array of three %ss", dim == WT_DIM_NONE ? "number" : wt_dim_name(dim));
-    wt_parser_push(p, key);
+        return wt__parser_fail(p, key, WT_EINVAL, "must be an array of three %ss", dim == WT_DIM_NONE ? "number" : wt_dim_name(dim));
+    wt__parser_push(p, key);
     for (size_t i = 0; i < 3; i++) {
-        wt_parser_push_index(p, i);
+        wt__parser_push_index(p, i);
         wt_status s = read_quantity(p, NULL, json_array_get(v, i), dim, 0, &out[i]);
-        wt_parser_pop(p);
+        wt__parser_pop(p);
         if (s != WT_OK) {
-            wt_parser_pop(p);
+            wt__parser_pop(p);
             return s;
         }
     }
-    wt_parser_pop(p);
+    wt__parser_pop(p);
     if (flags & WT_P_UNIT_VECTOR) {
         double n = sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
-        if (!(n > 0) || !isfinite(n)) return wt_parser_fail(p, key, WT_ERANGE, "must not be the zero vector");
+        if (!(n > 0) || !isfinite(n)) return wt__parser_fail(p, key, WT_ERANGE, "must not be the zero vector");
         for (int i = 0; i < 3; i++) out[i] /= n;
     }
-    wt_res_vec3(res, key, out);
+    wt__res_vec3(res, key, out);
     return WT_OK;
 }
 
-wt_status wt_parse_array(wt_parser *p, json_t *obj, const char *key, unsigned flags, size_t min,
+wt_status wt__parse_array(wt_parser *p, json_t *obj, const char *key, unsigned flags, size_t min,
                          size_t max, json_t **arr)
 {
     json_t *v = json_object_get(obj, key);
     *arr = NULL;
     if (!v) {
-        if (flags & WT_P_REQUIRED) return wt_parser_fail(p, key, WT_EINVAL, "is required");
+        if (flags & WT_P_REQUIRED) return wt__parser_fail(p, key, WT_EINVAL, "is required");
         return WT_OK;
     }
-    if (!json_is_array(v)) return wt_parser_fail(p, key, WT_EINVAL, "must be an array");
+    if (!json_is_array(v)) return wt__parser_fail(p, key, WT_EINVAL, "must be an array");
     size_t n = json_array_size(v);
-    if (n < min) return wt_parser_fail(p, key, WT_EINVAL, "must have at least %zu element%s", min, min == 1 ? "" : "s");
-    if (n > max) return wt_parser_fail(p, key, WT_ETOOBIG, "must have at most %zu elements", max);
+    if (n < min) return wt__parser_fail(p, key, WT_EINVAL, "must have at least %zu element%s", min, min == 1 ? "" : "s");
+    if (n > max) return wt__parser_fail(p, key, WT_ETOOBIG, "must have at most %zu elements", max);
     *arr = v;
     return WT_OK;
 }
 
-wt_status wt_parse_object(wt_parser *p, json_t *obj, const char *key, unsigned flags, json_t **sub)
+wt_status wt__parse_object(wt_parser *p, json_t *obj, const char *key, unsigned flags, json_t **sub)
 {
     json_t *v = json_object_get(obj, key);
     *sub = NULL;
     if (!v) {
-        if (flags & WT_P_REQUIRED) return wt_parser_fail(p, key, WT_EINVAL, "is required");
+        if (flags & WT_P_REQUIRED) return wt__parser_fail(p, key, WT_EINVAL, "is required");
         return WT_OK;
     }
-    if (!json_is_object(v)) return wt_parser_fail(p, key, WT_EINVAL, "must be an object");
+    if (!json_is_object(v)) return wt__parser_fail(p, key, WT_EINVAL, "must be an object");
     *sub = v;
     return WT_OK;
 }

@@ -31,63 +31,63 @@ enum {
     WT_P_FRACTION = 1u << 4, /* in [0, 1] */
 };
 
-void wt_parser_init(wt_parser *p, wt_error *err);
+void wt__parser_init(wt_parser *p, wt_error *err);
 /* Descends into member key / element i (escaping '~' and '/' as RFC 6901 says). */
-void wt_parser_push(wt_parser *p, const char *key);
-void wt_parser_push_index(wt_parser *p, size_t i);
-void wt_parser_pop(wt_parser *p);
+void wt__parser_push(wt_parser *p, const char *key);
+void wt__parser_push_index(wt_parser *p, size_t i);
+void wt__parser_pop(wt_parser *p);
 /* Records an error at the current path followed by /key (key may be NULL for the current
  * path itself); returns s. */
-wt_status wt_parser_fail(wt_parser *p, const char *key, wt_status s, const char *fmt, ...)
+wt_status wt__parser_fail(wt_parser *p, const char *key, wt_status s, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 
 /* The candidate nearest to word by edit distance, when it is close enough to be a likely
  * typo; NULL otherwise. cands is NULL-terminated. */
-const char *wt_parse_suggest(const char *word, const char *const *cands);
+const char *wt__parse_suggest(const char *word, const char *const *cands);
 
 /* Enters the object member key of obj (absent allowed unless WT_P_REQUIRED): checks its keys
  * against allowed, stores a new object under key in res for the values the section settles on
  * (*res_sub; NULL when res is NULL) and pushes key onto the path. *sub is the member, or NULL
  * when it is absent, which every reader takes as "all defaults". On WT_OK the caller ends the
- * section with wt_parser_pop(); on an error nothing stays pushed. */
-wt_status wt_parse_enter(wt_parser *p, json_t *obj, const char *key, unsigned flags, const char *const *allowed,
+ * section with wt__parser_pop(); on an error nothing stays pushed. */
+wt_status wt__parse_enter(wt_parser *p, json_t *obj, const char *key, unsigned flags, const char *const *allowed,
                          json_t *res, json_t **sub, json_t **res_sub);
 
 /* obj must be an object whose keys are all in allowed (NULL-terminated): an unknown key is an
  * error naming it, with a "did you mean" for a near miss. */
-wt_status wt_parse_check_keys(wt_parser *p, json_t *obj, const char *const *allowed);
+wt_status wt__parse_check_keys(wt_parser *p, json_t *obj, const char *const *allowed);
 
 /* A quantity of dimension dim: a JSON number (SI) or a string with a unit. Absent: error with
  * WT_P_REQUIRED, else *out = dflt (and dflt is written to res unless it is NaN). */
-wt_status wt_parse_quantity(wt_parser *p, json_t *obj, const char *key, wt_dim dim, unsigned flags,
+wt_status wt__parse_quantity(wt_parser *p, json_t *obj, const char *key, wt_dim dim, unsigned flags,
                             double dflt, double *out, json_t *res);
 /* Same checks for a value v that is not a member (an array element); name is used only in
  * messages, the error path is the current one. */
-wt_status wt_parse_quantity_value(wt_parser *p, json_t *v, wt_dim dim, unsigned flags, double *out);
+wt_status wt__parse_quantity_value(wt_parser *p, json_t *v, wt_dim dim, unsigned flags, double *out);
 /* An integer in [lo, hi]. */
-wt_status wt_parse_int(wt_parser *p, json_t *obj, const char *key, unsigned flags, long lo, long hi,
+wt_status wt__parse_int(wt_parser *p, json_t *obj, const char *key, unsigned flags, long lo, long hi,
                        long dflt, long *out, json_t *res);
 /* One of names (NULL-terminated); dflt < 0 means required. *out is the index. */
-wt_status wt_parse_enum(wt_parser *p, json_t *obj, const char *key, const char *const *names, int dflt,
+wt_status wt__parse_enum(wt_parser *p, json_t *obj, const char *key, const char *const *names, int dflt,
                         int *out, json_t *res);
 /* A string of at most outsz-1 bytes; dflt NULL means required. */
-wt_status wt_parse_string(wt_parser *p, json_t *obj, const char *key, const char *dflt, char *out,
+wt_status wt__parse_string(wt_parser *p, json_t *obj, const char *key, const char *dflt, char *out,
                           size_t outsz, json_t *res);
-wt_status wt_parse_bool(wt_parser *p, json_t *obj, const char *key, int dflt, int *out, json_t *res);
+wt_status wt__parse_bool(wt_parser *p, json_t *obj, const char *key, int dflt, int *out, json_t *res);
 /* Three quantities [x, y, z] of dimension dim; dflt NULL means required. */
-wt_status wt_parse_vec3(wt_parser *p, json_t *obj, const char *key, wt_dim dim, unsigned flags,
+wt_status wt__parse_vec3(wt_parser *p, json_t *obj, const char *key, wt_dim dim, unsigned flags,
                         const double *dflt, double out[3], json_t *res);
 /* An array member with min..max elements; *arr is borrowed (NULL when absent and not required). */
-wt_status wt_parse_array(wt_parser *p, json_t *obj, const char *key, unsigned flags, size_t min,
+wt_status wt__parse_array(wt_parser *p, json_t *obj, const char *key, unsigned flags, size_t min,
                          size_t max, json_t **arr);
 /* An object member; *sub is borrowed, NULL when absent and not required. */
-wt_status wt_parse_object(wt_parser *p, json_t *obj, const char *key, unsigned flags, json_t **sub);
+wt_status wt__parse_object(wt_parser *p, json_t *obj, const char *key, unsigned flags, json_t **sub);
 
 /* Stores a real / vector into res (no-op when res is NULL). */
-void wt_res_real(json_t *res, const char *key, double v);
+void wt__res_real(json_t *res, const char *key, double v);
 /* A quantity of dimension dim: a real, except an angle, which a case must give with its unit
  * and which is stored as "X rad" (X in the shortest form that reads back exactly). */
-void wt_res_quantity(json_t *res, const char *key, wt_dim dim, double v);
-void wt_res_vec3(json_t *res, const char *key, const double v[3]);
+void wt__res_quantity(json_t *res, const char *key, wt_dim dim, double v);
+void wt__res_vec3(json_t *res, const char *key, const double v[3]);
 
 #endif

@@ -50,7 +50,7 @@
 #include "target_case.h"
 #include <wt/units.h>
 
-const char *const wt_inclusion_shape_names[] = {"sphere", "cylinder", "ellipsoid", NULL};
+const char *const wt__inclusion_shape_names[] = {"sphere", "cylinder", "ellipsoid", NULL};
 
 #define LV_DEFAULT_CAVITY_DIAMETER 0.048
 #define LV_DEFAULT_CAVITY_LENGTH 0.085
@@ -62,7 +62,7 @@ const char *const wt_inclusion_shape_names[] = {"sphere", "cylinder", "ellipsoid
 
 /* ---- spec lifetime ----------------------------------------------------------------------- */
 
-void wt_target_spec_default(wt_target_spec *t)
+void wt__target_spec_default(wt_target_spec *t)
 {
     memset(t, 0, sizeof *t);
     t->kind = WT_TARGET_LAYERS;
@@ -81,14 +81,14 @@ static void voxel_free(wt_voxel_spec *v)
     free(v);
 }
 
-void wt_target_spec_clear(wt_target_spec *t)
+void wt__target_spec_clear(wt_target_spec *t)
 {
     if (!t) return;
     voxel_free(t->voxels);
     t->voxels = NULL;
 }
 
-wt_status wt_target_spec_copy(wt_target_spec *dst, const wt_target_spec *src)
+wt_status wt__target_spec_copy(wt_target_spec *dst, const wt_target_spec *src)
 {
     *dst = *src;
     dst->voxels = NULL;
@@ -133,12 +133,12 @@ static void unit3(double a[3])
 static wt_status vec3_value(wt_parser *p, json_t *v, wt_dim dim, double out[3])
 {
     if (!json_is_array(v) || json_array_size(v) != 3)
-        return wt_parser_fail(p, NULL, WT_EINVAL, "must be an array of three %ss",
+        return wt__parser_fail(p, NULL, WT_EINVAL, "must be an array of three %ss",
                               dim == WT_DIM_NONE ? "number" : wt_dim_name(dim));
     for (size_t i = 0; i < 3; i++) {
-        wt_parser_push_index(p, i);
-        wt_status s = wt_parse_quantity_value(p, json_array_get(v, i), dim, 0, &out[i]);
-        wt_parser_pop(p);
+        wt__parser_push_index(p, i);
+        wt_status s = wt__parse_quantity_value(p, json_array_get(v, i), dim, 0, &out[i]);
+        wt__parser_pop(p);
         if (s != WT_OK) return s;
     }
     return WT_OK;
@@ -358,16 +358,16 @@ static wt_status parse_layers(wt_parser *p, json_t *arr, wt_target_spec *t, json
         json_t *lay = json_array_get(arr, i);
         json_t *res = json_object();
         json_array_append_new(res_arr, res);
-        wt_parser_push_index(p, i);
-        wt_status s = wt_parse_check_keys(p, lay, keys);
+        wt__parser_push_index(p, i);
+        wt_status s = wt__parse_check_keys(p, lay, keys);
         wt_layer_spec *L = &t->layers[i];
-        if (s == WT_OK) s = wt_material_parse(p, lay, "material", NULL, &L->material, res);
+        if (s == WT_OK) s = wt__material_parse(p, lay, "material", NULL, &L->material, res);
         int last = i + 1 == n;
         if (s == WT_OK && !last && !json_object_get(lay, "thickness"))
-            s = wt_parser_fail(p, "thickness", WT_EINVAL, "is required for all but the last layer");
+            s = wt__parser_fail(p, "thickness", WT_EINVAL, "is required for all but the last layer");
         if (s == WT_OK)
-            s = wt_parse_quantity(p, lay, "thickness", WT_DIM_LENGTH, WT_P_POSITIVE, INFINITY, &L->thickness, res);
-        wt_parser_pop(p);
+            s = wt__parse_quantity(p, lay, "thickness", WT_DIM_LENGTH, WT_P_POSITIVE, INFINITY, &L->thickness, res);
+        wt__parser_pop(p);
         if (s != WT_OK) return s;
     }
     t->n_layers = n;
@@ -379,61 +379,61 @@ static wt_status parse_inclusion(wt_parser *p, json_t *obj, wt_inclusion_spec *k
     static const char *const keys[] = {"shape", "material", "center", "radius", "diameter", "length", "axis",
                                        "semi_axes", "axes", NULL};
     static const double z_axis[3] = {0, 0, 1};
-    wt_status s = wt_parse_check_keys(p, obj, keys);
+    wt_status s = wt__parse_check_keys(p, obj, keys);
     int shape = 0;
-    if (s == WT_OK) s = wt_parse_enum(p, obj, "shape", wt_inclusion_shape_names, -1, &shape, res);
+    if (s == WT_OK) s = wt__parse_enum(p, obj, "shape", wt__inclusion_shape_names, -1, &shape, res);
     if (s != WT_OK) return s;
     k->shape = (wt_inclusion_shape)shape;
-    s = wt_material_parse(p, obj, "material", NULL, &k->material, res);
-    if (s == WT_OK) s = wt_parse_vec3(p, obj, "center", WT_DIM_LENGTH, 0, NULL, k->center, res);
+    s = wt__material_parse(p, obj, "material", NULL, &k->material, res);
+    if (s == WT_OK) s = wt__parse_vec3(p, obj, "center", WT_DIM_LENGTH, 0, NULL, k->center, res);
     if (s != WT_OK) return s;
     const char *only_ell[] = {"semi_axes", "axes", NULL}, *only_round[] = {"radius", "diameter", NULL};
     const char *const *foreign = k->shape == WT_INCLUSION_ELLIPSOID ? only_round : only_ell;
     for (const char *const *f = foreign; *f; f++)
         if (json_object_get(obj, *f))
-            return wt_parser_fail(p, *f, WT_EINVAL, "a %s inclusion has no %s", wt_inclusion_shape_names[shape], *f);
+            return wt__parser_fail(p, *f, WT_EINVAL, "a %s inclusion has no %s", wt__inclusion_shape_names[shape], *f);
     if (k->shape != WT_INCLUSION_CYLINDER) {
-        if (json_object_get(obj, "length")) return wt_parser_fail(p, "length", WT_EINVAL, "only a cylinder has a length");
-        if (json_object_get(obj, "axis")) return wt_parser_fail(p, "axis", WT_EINVAL, "only a cylinder has an axis");
+        if (json_object_get(obj, "length")) return wt__parser_fail(p, "length", WT_EINVAL, "only a cylinder has a length");
+        if (json_object_get(obj, "axis")) return wt__parser_fail(p, "axis", WT_EINVAL, "only a cylinder has an axis");
     }
 
     if (k->shape == WT_INCLUSION_ELLIPSOID) {
         json_t *sa = json_object_get(obj, "semi_axes");
-        if (!sa) return wt_parser_fail(p, "semi_axes", WT_EINVAL, "is required");
-        wt_parser_push(p, "semi_axes");
+        if (!sa) return wt__parser_fail(p, "semi_axes", WT_EINVAL, "is required");
+        wt__parser_push(p, "semi_axes");
         s = vec3_value(p, sa, WT_DIM_LENGTH, k->semi);
         for (int i = 0; s == WT_OK && i < 3; i++)
             if (!(k->semi[i] > 0)) {
-                wt_parser_push_index(p, (size_t)i);
-                s = wt_parser_fail(p, NULL, WT_ERANGE, "must be greater than zero");
-                wt_parser_pop(p);
+                wt__parser_push_index(p, (size_t)i);
+                s = wt__parser_fail(p, NULL, WT_ERANGE, "must be greater than zero");
+                wt__parser_pop(p);
             }
-        wt_parser_pop(p);
+        wt__parser_pop(p);
         if (s != WT_OK) return s;
         json_object_set_new(res, "semi_axes", vec3_json(k->semi));
         double u[3] = {1, 0, 0}, v[3] = {0, 1, 0};
         json_t *ax = json_object_get(obj, "axes");
         if (ax) {
             if (!json_is_array(ax) || json_array_size(ax) != 2)
-                return wt_parser_fail(p, "axes", WT_EINVAL,
+                return wt__parser_fail(p, "axes", WT_EINVAL,
                                       "must be two perpendicular directions: of the first and the second semi-axis");
-            wt_parser_push(p, "axes");
+            wt__parser_push(p, "axes");
             double *uv[2] = {u, v};
             for (size_t i = 0; s == WT_OK && i < 2; i++) {
-                wt_parser_push_index(p, i);
+                wt__parser_push_index(p, i);
                 s = vec3_value(p, json_array_get(ax, i), WT_DIM_NONE, uv[i]);
                 if (s == WT_OK && !(sqrt(dot3(uv[i], uv[i])) > 0))
-                    s = wt_parser_fail(p, NULL, WT_ERANGE, "must not be the zero vector");
+                    s = wt__parser_fail(p, NULL, WT_ERANGE, "must not be the zero vector");
                 if (s == WT_OK) unit3(uv[i]);
-                wt_parser_pop(p);
+                wt__parser_pop(p);
             }
             if (s == WT_OK && fabs(dot3(u, v)) > 1e-6) {
-                wt_parser_push_index(p, 1);
-                s = wt_parser_fail(p, NULL, WT_EINVAL, "must be perpendicular to axes/0 (they are %.4g deg apart)",
+                wt__parser_push_index(p, 1);
+                s = wt__parser_fail(p, NULL, WT_EINVAL, "must be perpendicular to axes/0 (they are %.4g deg apart)",
                                    acos(fmax(-1, fmin(1, dot3(u, v)))) * 180 / M_PI);
-                wt_parser_pop(p);
+                wt__parser_pop(p);
             }
-            wt_parser_pop(p);
+            wt__parser_pop(p);
             if (s != WT_OK) return s;
             double c = dot3(u, v); /* remove the rounding left of the user's perpendicular */
             for (int i = 0; i < 3; i++) v[i] -= c * u[i];
@@ -449,22 +449,22 @@ static wt_status parse_inclusion(wt_parser *p, json_t *obj, wt_inclusion_spec *k
     /* sphere, cylinder: radius or diameter */
     double r = NAN;
     if (json_object_get(obj, "radius") && json_object_get(obj, "diameter"))
-        return wt_parser_fail(p, "diameter", WT_EINVAL, "give radius or diameter, not both");
+        return wt__parser_fail(p, "diameter", WT_EINVAL, "give radius or diameter, not both");
     if (json_object_get(obj, "diameter")) {
-        s = wt_parse_quantity(p, obj, "diameter", WT_DIM_LENGTH, WT_P_POSITIVE, NAN, &r, NULL);
+        s = wt__parse_quantity(p, obj, "diameter", WT_DIM_LENGTH, WT_P_POSITIVE, NAN, &r, NULL);
         r *= 0.5;
     } else {
-        s = wt_parse_quantity(p, obj, "radius", WT_DIM_LENGTH, WT_P_REQUIRED | WT_P_POSITIVE, NAN, &r, NULL);
+        s = wt__parse_quantity(p, obj, "radius", WT_DIM_LENGTH, WT_P_REQUIRED | WT_P_POSITIVE, NAN, &r, NULL);
     }
     if (s != WT_OK) return s;
-    wt_res_real(res, "radius", r);
+    wt__res_real(res, "radius", r);
     k->semi[0] = k->semi[1] = k->semi[2] = r;
     memset(k->axes, 0, sizeof k->axes);
     k->axes[0][0] = k->axes[1][1] = k->axes[2][2] = 1;
     if (k->shape == WT_INCLUSION_SPHERE) return WT_OK;
     double len, w[3];
-    s = wt_parse_quantity(p, obj, "length", WT_DIM_LENGTH, WT_P_REQUIRED | WT_P_POSITIVE, NAN, &len, res);
-    if (s == WT_OK) s = wt_parse_vec3(p, obj, "axis", WT_DIM_NONE, WT_P_UNIT_VECTOR, z_axis, w, res);
+    s = wt__parse_quantity(p, obj, "length", WT_DIM_LENGTH, WT_P_REQUIRED | WT_P_POSITIVE, NAN, &len, res);
+    if (s == WT_OK) s = wt__parse_vec3(p, obj, "axis", WT_DIM_NONE, WT_P_UNIT_VECTOR, z_axis, w, res);
     if (s != WT_OK) return s;
     k->semi[2] = 0.5 * len;
     /* local axes: the cylinder's along axes[2], the others any right-handed completion */
@@ -481,7 +481,7 @@ static wt_status parse_inclusion(wt_parser *p, json_t *obj, wt_inclusion_spec *k
 static wt_status parse_inclusions(wt_parser *p, json_t *arr, wt_target_spec *t, json_t *res_arr)
 {
     size_t n = json_array_size(arr);
-    wt_parser_push(p, "inclusions");
+    wt__parser_push(p, "inclusions");
     double nrm[3] = {t->stack_direction[0], t->stack_direction[1], t->stack_direction[2]};
     double back = t->first_face;
     for (size_t i = 0; i < t->n_layers; i++) back += t->layers[i].thickness;
@@ -489,30 +489,30 @@ static wt_status parse_inclusions(wt_parser *p, json_t *arr, wt_target_spec *t, 
     for (size_t i = 0; s == WT_OK && i < n; i++) {
         json_t *res = json_object();
         json_array_append_new(res_arr, res);
-        wt_parser_push_index(p, i);
+        wt__parser_push_index(p, i);
         wt_inclusion_spec *k = &t->inclusions[i];
         s = parse_inclusion(p, json_array_get(arr, i), k, res);
         if (s == WT_OK) { /* inside the target: x >= 0 and within the stack along its direction */
             double ex[3] = {-1, 0, 0}, mn[3] = {-nrm[0], -nrm[1], -nrm[2]};
             double xmin = -support(k, ex), umin = -support(k, mn), umax = support(k, nrm);
             if (xmin < 0)
-                s = wt_parser_fail(p, NULL, WT_ERANGE,
+                s = wt__parser_fail(p, NULL, WT_ERANGE,
                                    "reaches x = %.6g mm, in front of the target's front face (x = 0)", xmin * 1e3);
             else if (umin < t->first_face)
-                s = wt_parser_fail(p, NULL, WT_ERANGE,
+                s = wt__parser_fail(p, NULL, WT_ERANGE,
                                    "reaches %.6g mm along stack_direction, in front of the first layer (%.6g mm)",
                                    umin * 1e3, t->first_face * 1e3);
             else if (isfinite(back) && umax > back)
-                s = wt_parser_fail(p, NULL, WT_ERANGE,
+                s = wt__parser_fail(p, NULL, WT_ERANGE,
                                    "reaches %.6g mm along stack_direction, past the back of the last layer (%.6g mm)",
                                    umax * 1e3, back * 1e3);
         }
         for (size_t j = 0; s == WT_OK && j < i; j++)
             if (inclusions_overlap(&t->inclusions[j], k))
-                s = wt_parser_fail(p, NULL, WT_EINVAL, "overlaps inclusions/%zu (inclusions must be disjoint)", j);
-        wt_parser_pop(p);
+                s = wt__parser_fail(p, NULL, WT_EINVAL, "overlaps inclusions/%zu (inclusions must be disjoint)", j);
+        wt__parser_pop(p);
     }
-    wt_parser_pop(p);
+    wt__parser_pop(p);
     if (s == WT_OK) t->n_inclusions = n;
     return s;
 }
@@ -521,23 +521,23 @@ static wt_status parse_layered(wt_parser *p, json_t *sec, json_t *res, wt_target
 {
     static const double x_axis[3] = {1, 0, 0};
     json_t *arr;
-    wt_status s = wt_parse_array(p, sec, "layers", WT_P_REQUIRED, 1, WT_MAX_LAYERS, &arr);
+    wt_status s = wt__parse_array(p, sec, "layers", WT_P_REQUIRED, 1, WT_MAX_LAYERS, &arr);
     if (s != WT_OK) return s;
     json_t *res_arr = json_array();
     json_object_set_new(res, "layers", res_arr);
-    wt_parser_push(p, "layers");
+    wt__parser_push(p, "layers");
     s = parse_layers(p, arr, t, res_arr);
-    wt_parser_pop(p);
+    wt__parser_pop(p);
     if (s == WT_OK)
-        s = wt_parse_vec3(p, sec, "stack_direction", WT_DIM_NONE, WT_P_UNIT_VECTOR, x_axis, t->stack_direction, res);
+        s = wt__parse_vec3(p, sec, "stack_direction", WT_DIM_NONE, WT_P_UNIT_VECTOR, x_axis, t->stack_direction, res);
     if (s == WT_OK && !(t->stack_direction[0] >= 0))
-        s = wt_parser_fail(p, "stack_direction", WT_ERANGE,
+        s = wt__parser_fail(p, "stack_direction", WT_ERANGE,
                            "must not point out of the target (its x component must not be negative)");
-    if (s == WT_OK) s = wt_parse_quantity(p, sec, "first_face", WT_DIM_LENGTH, 0, 0.0, &t->first_face, res);
+    if (s == WT_OK) s = wt__parse_quantity(p, sec, "first_face", WT_DIM_LENGTH, 0, 0.0, &t->first_face, res);
     if (s != WT_OK) return s;
     t->kind = WT_TARGET_LAYERS;
     json_t *inc;
-    s = wt_parse_array(p, sec, "inclusions", 0, 1, WT_MAX_INCLUSIONS, &inc);
+    s = wt__parse_array(p, sec, "inclusions", 0, 1, WT_MAX_INCLUSIONS, &inc);
     if (s != WT_OK || !inc) return s;
     json_t *res_inc = json_array();
     json_object_set_new(res, "inclusions", res_inc);
@@ -553,85 +553,85 @@ static wt_status parse_lv(wt_parser *p, json_t *sec, json_t *res, wt_target_spec
     static const char *const pairs[2][2] = {{"cavity_diameter", "outer_diameter"}, {"cavity_length", "outer_length"}};
     for (int i = 0; i < 2; i++)
         if (json_object_get(sec, pairs[i][0]) && json_object_get(sec, pairs[i][1]))
-            return wt_parser_fail(p, pairs[i][1], WT_EINVAL, "give %s or %s, not both", pairs[i][0], pairs[i][1]);
+            return wt__parser_fail(p, pairs[i][1], WT_EINVAL, "give %s or %s, not both", pairs[i][0], pairs[i][1]);
     double outer_d = NAN, outer_l = NAN;
-    s = wt_parse_quantity(p, sec, "wall_thickness", WT_DIM_LENGTH, WT_P_POSITIVE, LV_DEFAULT_WALL, &lv->wall_thickness, res);
+    s = wt__parse_quantity(p, sec, "wall_thickness", WT_DIM_LENGTH, WT_P_POSITIVE, LV_DEFAULT_WALL, &lv->wall_thickness, res);
     if (s == WT_OK)
-        s = wt_parse_quantity(p, sec, "apex_thickness", WT_DIM_LENGTH, WT_P_POSITIVE, LV_DEFAULT_APEX, &lv->apex_thickness, res);
+        s = wt__parse_quantity(p, sec, "apex_thickness", WT_DIM_LENGTH, WT_P_POSITIVE, LV_DEFAULT_APEX, &lv->apex_thickness, res);
     if (s == WT_OK)
-        s = wt_parse_quantity(p, sec, "pericardium_thickness", WT_DIM_LENGTH, WT_P_NONNEG, LV_DEFAULT_PERICARDIUM,
+        s = wt__parse_quantity(p, sec, "pericardium_thickness", WT_DIM_LENGTH, WT_P_NONNEG, LV_DEFAULT_PERICARDIUM,
                               &lv->pericardium_thickness, res);
     if (s == WT_OK)
-        s = wt_parse_quantity(p, sec, "truncation", WT_DIM_NONE, 0, LV_DEFAULT_TRUNCATION, &lv->truncation, res);
+        s = wt__parse_quantity(p, sec, "truncation", WT_DIM_NONE, 0, LV_DEFAULT_TRUNCATION, &lv->truncation, res);
     if (s == WT_OK && !(lv->truncation >= 0 && lv->truncation < 1))
-        s = wt_parser_fail(p, "truncation", WT_ERANGE,
+        s = wt__parser_fail(p, "truncation", WT_ERANGE,
                            "the base plane must cut the cavity between its equator and its top: 0 <= truncation < 1");
     if (s == WT_OK && json_object_get(sec, "outer_diameter"))
-        s = wt_parse_quantity(p, sec, "outer_diameter", WT_DIM_LENGTH, WT_P_POSITIVE, NAN, &outer_d, NULL);
+        s = wt__parse_quantity(p, sec, "outer_diameter", WT_DIM_LENGTH, WT_P_POSITIVE, NAN, &outer_d, NULL);
     if (s == WT_OK && json_object_get(sec, "outer_length"))
-        s = wt_parse_quantity(p, sec, "outer_length", WT_DIM_LENGTH, WT_P_POSITIVE, NAN, &outer_l, NULL);
+        s = wt__parse_quantity(p, sec, "outer_length", WT_DIM_LENGTH, WT_P_POSITIVE, NAN, &outer_l, NULL);
     if (s != WT_OK) return s;
     double walls = lv->wall_thickness + lv->pericardium_thickness;
     if (isfinite(outer_d)) {
         lv->cavity_diameter = outer_d - 2 * walls;
         if (!(lv->cavity_diameter > 0))
-            return wt_parser_fail(p, "wall_thickness", WT_ERANGE,
+            return wt__parser_fail(p, "wall_thickness", WT_ERANGE,
                                   "the wall (%.4g mm) and pericardium (%.4g mm) are thicker than the spheroid: its outer "
                                   "radius is %.4g mm",
                                   lv->wall_thickness * 1e3, lv->pericardium_thickness * 1e3, 0.5 * outer_d * 1e3);
-        wt_res_real(res, "cavity_diameter", lv->cavity_diameter);
+        wt__res_real(res, "cavity_diameter", lv->cavity_diameter);
     } else {
-        s = wt_parse_quantity(p, sec, "cavity_diameter", WT_DIM_LENGTH, WT_P_POSITIVE, LV_DEFAULT_CAVITY_DIAMETER,
+        s = wt__parse_quantity(p, sec, "cavity_diameter", WT_DIM_LENGTH, WT_P_POSITIVE, LV_DEFAULT_CAVITY_DIAMETER,
                               &lv->cavity_diameter, res);
     }
     if (s == WT_OK && isfinite(outer_l)) {
         /* outer length = cavity semi-axis (1 + truncation) + apex + pericardium */
         lv->cavity_length = outer_l - lv->apex_thickness - lv->pericardium_thickness;
         if (!(lv->cavity_length > 0))
-            return wt_parser_fail(p, "apex_thickness", WT_ERANGE,
+            return wt__parser_fail(p, "apex_thickness", WT_ERANGE,
                                   "the apex (%.4g mm) and pericardium (%.4g mm) are thicker than the spheroid's outer "
                                   "length (%.4g mm)",
                                   lv->apex_thickness * 1e3, lv->pericardium_thickness * 1e3, outer_l * 1e3);
-        wt_res_real(res, "cavity_length", lv->cavity_length);
+        wt__res_real(res, "cavity_length", lv->cavity_length);
     } else if (s == WT_OK) {
-        s = wt_parse_quantity(p, sec, "cavity_length", WT_DIM_LENGTH, WT_P_POSITIVE, LV_DEFAULT_CAVITY_LENGTH,
+        s = wt__parse_quantity(p, sec, "cavity_length", WT_DIM_LENGTH, WT_P_POSITIVE, LV_DEFAULT_CAVITY_LENGTH,
                               &lv->cavity_length, res);
     }
     if (s == WT_OK)
-        s = wt_parse_quantity(p, sec, "septum_angle", WT_DIM_ANGLE, 0, LV_DEFAULT_SEPTUM_ANGLE, &lv->septum_angle, res);
+        s = wt__parse_quantity(p, sec, "septum_angle", WT_DIM_ANGLE, 0, LV_DEFAULT_SEPTUM_ANGLE, &lv->septum_angle, res);
     if (s == WT_OK && !(lv->septum_angle > 0 && lv->septum_angle < 2 * M_PI))
-        s = wt_parser_fail(p, "septum_angle", WT_ERANGE, "%.4g rad = %.4g deg is not between 0 and 360 deg (exclusive)",
+        s = wt__parser_fail(p, "septum_angle", WT_ERANGE, "%.4g rad = %.4g deg is not between 0 and 360 deg (exclusive)",
                            lv->septum_angle, lv->septum_angle * 180.0 / M_PI);
-    if (s == WT_OK) s = wt_parse_quantity(p, sec, "impact_height", WT_DIM_LENGTH, 0, 0.0, &lv->impact_height, res);
+    if (s == WT_OK) s = wt__parse_quantity(p, sec, "impact_height", WT_DIM_LENGTH, 0, 0.0, &lv->impact_height, res);
     if (s != WT_OK) return s;
     double cc = lv->cavity_length / (1 + lv->truncation);
     double c_out = cc + lv->apex_thickness + lv->pericardium_thickness, h = lv->truncation * cc;
     if (!(lv->impact_height > -c_out && lv->impact_height < h))
-        return wt_parser_fail(p, "impact_height", WT_ERANGE,
+        return wt__parser_fail(p, "impact_height", WT_ERANGE,
                               "the impact point must lie on the outer surface between the apex (%.4g mm) and the base "
                               "plane (%.4g mm above the equator)",
                               -c_out * 1e3, h * 1e3);
 
     json_t *mats = NULL;
-    s = wt_parse_object(p, sec, "materials", 0, &mats);
+    s = wt__parse_object(p, sec, "materials", 0, &mats);
     if (s != WT_OK) return s;
     json_t *empty = NULL;
     if (!mats) mats = empty = json_object();
     static const char *const mkeys[] = {"pericardium", "myocardium", "cavity", "septum", NULL};
     json_t *rm = json_object();
     json_object_set_new(res, "materials", rm);
-    wt_parser_push(p, "materials");
-    s = wt_parse_check_keys(p, mats, mkeys);
-    if (s == WT_OK) s = wt_material_parse(p, mats, "pericardium", "pericardium", &lv->pericardium, rm);
-    if (s == WT_OK) s = wt_material_parse(p, mats, "myocardium", "myocardium", &lv->myocardium, rm);
-    if (s == WT_OK) s = wt_material_parse(p, mats, "cavity", "blood", &lv->blood, rm);
+    wt__parser_push(p, "materials");
+    s = wt__parse_check_keys(p, mats, mkeys);
+    if (s == WT_OK) s = wt__material_parse(p, mats, "pericardium", "pericardium", &lv->pericardium, rm);
+    if (s == WT_OK) s = wt__material_parse(p, mats, "myocardium", "myocardium", &lv->myocardium, rm);
+    if (s == WT_OK) s = wt__material_parse(p, mats, "cavity", "blood", &lv->blood, rm);
     if (s == WT_OK && json_object_get(mats, "septum")) {
-        s = wt_material_parse(p, mats, "septum", NULL, &lv->septum, rm);
+        s = wt__material_parse(p, mats, "septum", NULL, &lv->septum, rm);
     } else if (s == WT_OK) { /* the septum is myocardium unless told otherwise */
         lv->septum = lv->myocardium;
         json_object_set(rm, "septum", json_object_get(rm, "myocardium"));
     }
-    wt_parser_pop(p);
+    wt__parser_pop(p);
     json_decref(empty);
     if (s == WT_OK) t->kind = WT_TARGET_LEFT_VENTRICLE;
     return s;
@@ -643,106 +643,106 @@ static wt_status parse_voxels(wt_parser *p, json_t *vox, json_t *res, wt_target_
 {
     static const char *const keys[] = {"dimensions", "spacing", "origin", "materials", "data", "data_file", NULL};
     if (json_is_string(vox))
-        return wt_parser_fail(p, NULL, WT_EUNSUPPORTED,
+        return wt__parser_fail(p, NULL, WT_EUNSUPPORTED,
                               "a voxel header file is read only by the command-line tool (wt); give the header "
                               "object with the data inline (base64)");
-    wt_status s = wt_parse_check_keys(p, vox, keys);
+    wt_status s = wt__parse_check_keys(p, vox, keys);
     if (s != WT_OK) return s;
     if (json_object_get(vox, "data_file"))
-        return wt_parser_fail(p, "data_file", WT_EUNSUPPORTED,
+        return wt__parser_fail(p, "data_file", WT_EUNSUPPORTED,
                               "file references are read only by the command-line tool (wt); give the data inline "
                               "(base64)");
     wt_voxel_spec *v = calloc(1, sizeof *v);
-    if (!v) return wt_parser_fail(p, NULL, WT_ENOMEM, "out of memory");
+    if (!v) return wt__parser_fail(p, NULL, WT_ENOMEM, "out of memory");
     t->voxels = v;
 
     json_t *dims;
-    s = wt_parse_array(p, vox, "dimensions", WT_P_REQUIRED, 3, 3, &dims);
+    s = wt__parse_array(p, vox, "dimensions", WT_P_REQUIRED, 3, 3, &dims);
     if (s != WT_OK) return s;
     size_t cells = 1;
-    wt_parser_push(p, "dimensions");
+    wt__parser_push(p, "dimensions");
     for (size_t a = 0; s == WT_OK && a < 3; a++) {
         json_t *e = json_array_get(dims, a);
-        wt_parser_push_index(p, a);
+        wt__parser_push_index(p, a);
         if (!json_is_integer(e) || json_integer_value(e) < 1)
-            s = wt_parser_fail(p, NULL, WT_EINVAL, "must be a positive integer");
+            s = wt__parser_fail(p, NULL, WT_EINVAL, "must be a positive integer");
         else if ((unsigned long long)json_integer_value(e) > WT_MAX_VOXELS / cells)
-            s = wt_parser_fail(p, NULL, WT_ETOOBIG, "the grid would have more than %lu cells", WT_MAX_VOXELS);
+            s = wt__parser_fail(p, NULL, WT_ETOOBIG, "the grid would have more than %lu cells", WT_MAX_VOXELS);
         else {
             v->dim[a] = (size_t)json_integer_value(e);
             cells *= v->dim[a];
         }
-        wt_parser_pop(p);
+        wt__parser_pop(p);
     }
-    wt_parser_pop(p);
+    wt__parser_pop(p);
     if (s != WT_OK) return s;
     json_object_set_new(res, "dimensions", json_pack("[III]", (json_int_t)v->dim[0], (json_int_t)v->dim[1],
                                                      (json_int_t)v->dim[2]));
-    s = wt_parse_vec3(p, vox, "spacing", WT_DIM_LENGTH, 0, NULL, v->spacing, res);
+    s = wt__parse_vec3(p, vox, "spacing", WT_DIM_LENGTH, 0, NULL, v->spacing, res);
     for (size_t a = 0; s == WT_OK && a < 3; a++)
         if (!(v->spacing[a] > 0)) {
-            wt_parser_push(p, "spacing");
-            s = wt_parser_fail(p, NULL, WT_ERANGE, "must be greater than zero");
-            wt_parser_pop(p);
+            wt__parser_push(p, "spacing");
+            s = wt__parser_fail(p, NULL, WT_ERANGE, "must be greater than zero");
+            wt__parser_pop(p);
         }
     if (s != WT_OK) return s;
     /* default origin: front face at x = 0, centred on the x axis */
     double o[3] = {0, -0.5 * (double)v->dim[1] * v->spacing[1], -0.5 * (double)v->dim[2] * v->spacing[2]};
-    s = wt_parse_vec3(p, vox, "origin", WT_DIM_LENGTH, 0, o, v->origin, res);
+    s = wt__parse_vec3(p, vox, "origin", WT_DIM_LENGTH, 0, o, v->origin, res);
     if (s != WT_OK) return s;
 
     json_t *mats;
-    s = wt_parse_array(p, vox, "materials", WT_P_REQUIRED, 1, 256, &mats);
+    s = wt__parse_array(p, vox, "materials", WT_P_REQUIRED, 1, 256, &mats);
     if (s != WT_OK) return s;
     size_t nm = json_array_size(mats);
     v->materials = calloc(nm, sizeof *v->materials);
     v->values = calloc(nm, 1);
-    if (!v->materials || !v->values) return wt_parser_fail(p, NULL, WT_ENOMEM, "out of memory");
+    if (!v->materials || !v->values) return wt__parser_fail(p, NULL, WT_ENOMEM, "out of memory");
     for (int i = 0; i < 256; i++) v->slot_of[i] = -2; /* -2: not in the table */
     json_t *rm = json_array();
     json_object_set_new(res, "materials", rm);
-    wt_parser_push(p, "materials");
+    wt__parser_push(p, "materials");
     int where[256];
     for (size_t i = 0; s == WT_OK && i < nm; i++) {
         static const char *const mk[] = {"value", "material", NULL};
         json_t *e = json_array_get(mats, i), *r = json_object();
         json_array_append_new(rm, r);
-        wt_parser_push_index(p, i);
+        wt__parser_push_index(p, i);
         long value = 0;
-        s = wt_parse_check_keys(p, e, mk);
-        if (s == WT_OK) s = wt_parse_int(p, e, "value", WT_P_REQUIRED, 0, 255, 0, &value, r);
+        s = wt__parse_check_keys(p, e, mk);
+        if (s == WT_OK) s = wt__parse_int(p, e, "value", WT_P_REQUIRED, 0, 255, 0, &value, r);
         if (s == WT_OK && v->slot_of[value] != -2)
-            s = wt_parser_fail(p, "value", WT_EINVAL, "value %ld is already mapped by materials/%d", value, where[value]);
+            s = wt__parser_fail(p, "value", WT_EINVAL, "value %ld is already mapped by materials/%d", value, where[value]);
         json_t *m = s == WT_OK ? json_object_get(e, "material") : NULL;
         if (s == WT_OK && json_is_string(m) && strcmp(json_string_value(m), "air") == 0) {
             v->slot_of[value] = -1;
             json_object_set_new(r, "material", json_string("air"));
         } else if (s == WT_OK) {
-            s = wt_material_parse(p, e, "material", NULL, &v->materials[v->n_materials], r);
+            s = wt__material_parse(p, e, "material", NULL, &v->materials[v->n_materials], r);
             if (s == WT_OK) {
                 v->values[v->n_materials] = (uint8_t)value;
                 v->slot_of[value] = (int16_t)v->n_materials++;
             }
         }
         if (s == WT_OK) where[value] = (int)i;
-        wt_parser_pop(p);
+        wt__parser_pop(p);
     }
-    wt_parser_pop(p);
+    wt__parser_pop(p);
     if (s != WT_OK) return s;
     if (v->slot_of[0] == -2) v->slot_of[0] = -1; /* value 0 is air unless mapped */
 
     json_t *data = json_object_get(vox, "data");
-    if (!data) return wt_parser_fail(p, "data", WT_EINVAL, "is required (the cells as base64, x fastest, then y, z)");
-    if (!json_is_string(data)) return wt_parser_fail(p, "data", WT_EINVAL, "must be a base64 string");
+    if (!data) return wt__parser_fail(p, "data", WT_EINVAL, "is required (the cells as base64, x fastest, then y, z)");
+    if (!json_is_string(data)) return wt__parser_fail(p, "data", WT_EINVAL, "must be a base64 string");
     size_t n = 0, bad = wt_base64_decode(json_string_value(data), json_string_length(data), &v->data, &n);
-    if (bad) return wt_parser_fail(p, "data", WT_EPARSE, "is not valid base64 (at character %zu, counting from 1)", bad);
+    if (bad) return wt__parser_fail(p, "data", WT_EPARSE, "is not valid base64 (at character %zu, counting from 1)", bad);
     if (n != cells)
-        return wt_parser_fail(p, "data", WT_EINVAL, "decodes to %zu bytes; dimensions %zu x %zu x %zu need %zu", n,
+        return wt__parser_fail(p, "data", WT_EINVAL, "decodes to %zu bytes; dimensions %zu x %zu x %zu need %zu", n,
                               v->dim[0], v->dim[1], v->dim[2], cells);
     for (size_t i = 0; i < cells; i++)
         if (v->slot_of[v->data[i]] == -2) {
             size_t ci = i % v->dim[0], cj = i / v->dim[0] % v->dim[1], ck = i / (v->dim[0] * v->dim[1]);
-            return wt_parser_fail(p, "data", WT_EINVAL,
+            return wt__parser_fail(p, "data", WT_EINVAL,
                                   "value %u (first at cell [%zu, %zu, %zu]) has no entry in materials (map it to a "
                                   "material or to \"air\")",
                                   (unsigned)v->data[i], ci, cj, ck);
@@ -750,7 +750,7 @@ static wt_status parse_voxels(wt_parser *p, json_t *vox, json_t *res, wt_target_
     for (int i = 0; i < 256; i++)
         if (v->slot_of[i] == -2) v->slot_of[i] = -1;
     char *enc = wt_base64_encode(v->data, cells);
-    if (!enc) return wt_parser_fail(p, "data", WT_ENOMEM, "out of memory");
+    if (!enc) return wt__parser_fail(p, "data", WT_ENOMEM, "out of memory");
     json_object_set_new(res, "data", json_string(enc));
     free(enc);
     t->kind = WT_TARGET_VOXELS;
@@ -764,42 +764,42 @@ static const char *const lv_keys[] = {"cavity_diameter", "cavity_length", "outer
                                       "septum_angle", "impact_height", "materials", NULL};
 static const char *const layer_keys[] = {"layers", "stack_direction", "first_face", "inclusions", NULL};
 
-wt_status wt_target_spec_parse(wt_parser *p, json_t *sec, json_t *res, wt_target_spec *t)
+wt_status wt__target_spec_parse(wt_parser *p, json_t *sec, json_t *res, wt_target_spec *t)
 {
     static const char *const keys[] = {"layers", "stack_direction", "first_face", "inclusions", "model", "voxels",
                                        "cavity_diameter", "cavity_length", "outer_diameter", "outer_length",
                                        "wall_thickness", "apex_thickness", "pericardium_thickness", "truncation",
                                        "septum_angle", "impact_height", "materials", NULL};
     static const char *const models[] = {"left_ventricle", NULL};
-    wt_target_spec_clear(t);
+    wt__target_spec_clear(t);
     memset(t, 0, sizeof *t);
     json_t *scratch = NULL;
     if (!res) res = scratch = json_object();
-    wt_status s = wt_parse_check_keys(p, sec, keys);
+    wt_status s = wt__parse_check_keys(p, sec, keys);
     int has_model = json_object_get(sec, "model") != NULL, has_vox = json_object_get(sec, "voxels") != NULL;
     if (s == WT_OK && has_model && has_vox)
-        s = wt_parser_fail(p, "voxels", WT_EINVAL, "give a model or voxels, not both");
+        s = wt__parser_fail(p, "voxels", WT_EINVAL, "give a model or voxels, not both");
     /* fields of one form in another */
     for (const char *const *k = layer_keys; s == WT_OK && (has_model || has_vox) && *k; k++)
         if (json_object_get(sec, *k))
-            s = wt_parser_fail(p, *k, WT_EINVAL, "belongs to a layered target, not to %s",
+            s = wt__parser_fail(p, *k, WT_EINVAL, "belongs to a layered target, not to %s",
                                has_model ? "a model" : "a voxel grid");
     for (const char *const *k = lv_keys; s == WT_OK && !has_model && *k; k++)
         if (json_object_get(sec, *k))
-            s = wt_parser_fail(p, *k, WT_EINVAL, "belongs to \"model\": \"left_ventricle\"");
+            s = wt__parser_fail(p, *k, WT_EINVAL, "belongs to \"model\": \"left_ventricle\"");
     if (s == WT_OK && has_model) {
         int m = 0;
-        s = wt_parse_enum(p, sec, "model", models, -1, &m, res);
+        s = wt__parse_enum(p, sec, "model", models, -1, &m, res);
         if (s == WT_OK) s = parse_lv(p, sec, res, t);
     } else if (s == WT_OK && has_vox) {
         json_t *r = json_object();
         json_object_set_new(res, "voxels", r);
-        wt_parser_push(p, "voxels");
+        wt__parser_push(p, "voxels");
         s = parse_voxels(p, json_object_get(sec, "voxels"), r, t);
-        wt_parser_pop(p);
+        wt__parser_pop(p);
     } else if (s == WT_OK) {
         if (!json_object_get(sec, "layers"))
-            s = wt_parser_fail(p, "layers", WT_EINVAL, "is required (or give \"model\" or \"voxels\")");
+            s = wt__parser_fail(p, "layers", WT_EINVAL, "is required (or give \"model\" or \"voxels\")");
         else
             s = parse_layered(p, sec, res, t);
     }

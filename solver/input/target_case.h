@@ -13,7 +13,7 @@
 
 /* Reads the target section sec (borrowed) into *out, writing the resolved section into res
  * (borrowed; may be NULL). Errors name the field by its JSON pointer. On error *out may hold a
- * partial grid: release it with wt_target_spec_clear(). */
-wt_status wt_target_spec_parse(wt_parser *p, json_t *sec, json_t *res, wt_target_spec *out);
+ * partial grid: release it with wt__target_spec_clear(). */
+wt_status wt__target_spec_parse(wt_parser *p, json_t *sec, json_t *res, wt_target_spec *out);
 
 #endif

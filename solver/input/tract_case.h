@@ -15,10 +15,10 @@
 #include "parse.h"
 #include "strain.h"
 
-wt_status wt_cavity_spec_parse(wt_parser *p, json_t *sec, json_t *res, wt_cavity_spec **out);
+wt_status wt__cavity_spec_parse(wt_parser *p, json_t *sec, json_t *res, wt_cavity_spec **out);
 /* Offsets default to the seed's 0, 2.5, 5, 7.5 and 10 cm (Figures 51-55). */
-wt_status wt_strain_spec_parse(wt_parser *p, json_t *sec, json_t *res, wt_strain_spec **out);
+wt_status wt__strain_spec_parse(wt_parser *p, json_t *sec, json_t *res, wt_strain_spec **out);
 /* An empty or non-monotonic waveform is named "/heart/pressure", "/heart/pressure/3/0". */
-wt_status wt_heart_spec_parse(wt_parser *p, json_t *sec, json_t *res, wt_heart_spec **out);
+wt_status wt__heart_spec_parse(wt_parser *p, json_t *sec, json_t *res, wt_heart_spec **out);
 
 #endif

@@ -32,7 +32,7 @@ static void push(wt_bleed_schedule *s, long steps, double rate)
     else s->iv[s->n++] = (wt_bleed_step){steps, rate};
 }
 
-wt_status wt_bleed_schedule_make(json_t *sec, wt_bleed_schedule *out, wt_error *err)
+wt_status wt__bleed_schedule_make(json_t *sec, wt_bleed_schedule *out, wt_error *err)
 {
     out->n = 0;
     out->iv = NULL;
@@ -69,7 +69,7 @@ wt_status wt_bleed_schedule_make(json_t *sec, wt_bleed_schedule *out, wt_error *
     return WT_OK;
 }
 
-void wt_bleed_schedule_free(wt_bleed_schedule *s)
+void wt__bleed_schedule_free(wt_bleed_schedule *s)
 {
     free(s->iv);
     s->iv = NULL;

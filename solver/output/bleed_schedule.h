@@ -24,12 +24,12 @@ typedef struct wt_bleed_schedule {
  * of round(export_interval / dt) >= 1 steps, each at the mean flow over it, so that the
  * schedule delivers exactly the trapezoidal volume of the series (volume_lost_m3); the last
  * interval ends on the first step boundary at or after the series' end. Errors: WT_ENODATA
- * (fewer than 2 samples), WT_ENOMEM. Free with wt_bleed_schedule_free. */
-wt_status wt_bleed_schedule_make(json_t *bleeding, wt_bleed_schedule *out, wt_error *err);
-void wt_bleed_schedule_free(wt_bleed_schedule *s);
+ * (fewer than 2 samples), WT_ENOMEM. Free with wt__bleed_schedule_free. */
+wt_status wt__bleed_schedule_make(json_t *bleeding, wt_bleed_schedule *out, wt_error *err);
+void wt__bleed_schedule_free(wt_bleed_schedule *s);
 
 /* The scenarios (malloc'd, NUL-terminated text in *buf, *len bytes). */
-wt_status wt_export_pulse(json_t *bleeding, char **buf, size_t *len, wt_error *err);
-wt_status wt_export_biogears(json_t *bleeding, char **buf, size_t *len, wt_error *err);
+wt_status wt__export_pulse(json_t *bleeding, char **buf, size_t *len, wt_error *err);
+wt_status wt__export_biogears(json_t *bleeding, char **buf, size_t *len, wt_error *err);
 
 #endif

@@ -124,7 +124,7 @@ wt_status wt_calib_table(const wt_csv *t, const char *select, json_t **out, wt_e
         row_of[n++] = r;
     }
     wt_calib_result cr;
-    s = wt_calib_fit(v, d, scaled ? geo : NULL, n, &cr, res, err);
+    s = wt__calib_fit(v, d, scaled ? geo : NULL, n, &cr, res, err);
     if (s != WT_OK) goto done;
 
     json_t *o = json_object();
@@ -132,7 +132,7 @@ wt_status wt_calib_table(const wt_csv *t, const char *select, json_t **out, wt_e
     json_object_set_new(o, "beta_per_s", json_real(cr.coef.beta));
     json_object_set_new(o, "gamma_per_m", json_real(cr.coef.gamma));
     json_object_set_new(o, "rms_residual_m", json_real(cr.rms_residual));
-    json_object_set_new(o, "covariance", wt_json_mat3(cr.cov));
+    json_object_set_new(o, "covariance", wt__json_mat3(cr.cov));
     json_object_set_new(o, "n_points", json_integer((json_int_t)n));
     json_object_set_new(o, "at_bound", json_pack("[bbb]", cr.at_bound[0], cr.at_bound[1], cr.at_bound[2]));
     if (scaled)
@@ -144,12 +144,12 @@ wt_status wt_calib_table(const wt_csv *t, const char *select, json_t **out, wt_e
                                   cr.coef.gamma * WT_INCH, "rms_residual_in", cr.rms_residual / WT_INCH));
     const wt_retard_expansion *e = &cr.implied;
     json_object_set_new(o, "expansion",
-                        json_pack("{s:[ooo],s:[ooo],s:[ooo],s:[ooo]}", "implied_low", wt_json_number(e->a),
-                                  wt_json_number(e->b), wt_json_number(e->c), "implied_high", wt_json_number(e->a_hi),
-                                  wt_json_number(e->b_hi), wt_json_number(e->c_hi), "fitted_low",
-                                  wt_json_number(cr.low_fit[0]), wt_json_number(cr.low_fit[1]),
-                                  wt_json_number(cr.low_fit[2]), "fitted_high", wt_json_number(cr.high_fit[0]),
-                                  wt_json_number(cr.high_fit[1]), wt_json_number(cr.high_fit[2])));
+                        json_pack("{s:[ooo],s:[ooo],s:[ooo],s:[ooo]}", "implied_low", wt__json_number(e->a),
+                                  wt__json_number(e->b), wt__json_number(e->c), "implied_high", wt__json_number(e->a_hi),
+                                  wt__json_number(e->b_hi), wt__json_number(e->c_hi), "fitted_low",
+                                  wt__json_number(cr.low_fit[0]), wt__json_number(cr.low_fit[1]),
+                                  wt__json_number(cr.low_fit[2]), "fitted_high", wt__json_number(cr.high_fit[0]),
+                                  wt__json_number(cr.high_fit[1]), wt__json_number(cr.high_fit[2])));
     json_t *pts = json_array();
     for (size_t i = 0; i < n; i++)
         json_array_append_new(pts, json_pack("{s:I,s:f,s:f,s:f,s:f}", "row", (json_int_t)row_of[i] + 1, "velocity_mps",

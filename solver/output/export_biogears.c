@@ -41,16 +41,16 @@ static void hemorrhage(FILE *f, const char *comp, double rate_mlpmin)
                "    </Action>\n", comp, rate_mlpmin);
 }
 
-wt_status wt_export_biogears(json_t *sec, char **buf, size_t *len, wt_error *err)
+wt_status wt__export_biogears(json_t *sec, char **buf, size_t *len, wt_error *err)
 {
     wt_bleed_schedule sch;
-    wt_status s = wt_bleed_schedule_make(sec, &sch, err);
+    wt_status s = wt__bleed_schedule_make(sec, &sch, err);
     if (s != WT_OK) return s;
     const char *comp = xml_name(json_object_get(sec, "compartment"), "Myocardium");
     const char *patient = xml_name(json_object_get(sec, "biogears_patient_file"), "StandardMale.xml");
     FILE *f = open_memstream(buf, len);
     if (!f) {
-        wt_bleed_schedule_free(&sch);
+        wt__bleed_schedule_free(&sch);
         return wt_error_set(err, WT_ENOMEM, "", "out of memory");
     }
     fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -66,7 +66,7 @@ wt_status wt_export_biogears(json_t *sec, char **buf, size_t *len, wt_error *err
     }
     hemorrhage(f, comp, 0.0);
     fprintf(f, "  </Actions>\n</Scenario>\n");
-    wt_bleed_schedule_free(&sch);
+    wt__bleed_schedule_free(&sch);
     if (fclose(f) != 0) {
         free(*buf);
         *buf = NULL;

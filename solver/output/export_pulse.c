@@ -52,10 +52,10 @@ static double advance_for(long steps, double dt, double *spare)
     return t;
 }
 
-wt_status wt_export_pulse(json_t *sec, char **buf, size_t *len, wt_error *err)
+wt_status wt__export_pulse(json_t *sec, char **buf, size_t *len, wt_error *err)
 {
     wt_bleed_schedule sch;
-    wt_status s = wt_bleed_schedule_make(sec, &sch, err);
+    wt_status s = wt__bleed_schedule_make(sec, &sch, err);
     if (s != WT_OK) return s;
     json_t *pc = json_object_get(sec, "pulse_compartment"), *pf = json_object_get(sec, "pulse_patient_file");
     const char *comp = json_is_string(pc) ? json_string_value(pc) : "Aorta";
@@ -74,7 +74,7 @@ wt_status wt_export_pulse(json_t *sec, char **buf, size_t *len, wt_error *err)
     }
     json_array_append_new(acts, hemorrhage(comp, 0.0));
     json_object_set_new(doc, "AnyAction", acts);
-    wt_bleed_schedule_free(&sch);
+    wt__bleed_schedule_free(&sch);
     char *text = json_dumps(doc, JSON_INDENT(1) | JSON_REAL_PRECISION(17));
     json_decref(doc);
     if (!text) return wt_error_set(err, WT_ENOMEM, "", "out of memory");

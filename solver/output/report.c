@@ -47,30 +47,30 @@ int wt_format_from_name(const char *name)
     return -1;
 }
 
-json_t *wt_json_number(double x) { return isfinite(x) ? json_real(x) : json_null(); }
+json_t *wt__json_number(double x) { return isfinite(x) ? json_real(x) : json_null(); }
 
-json_t *wt_json_series_stride(const double *x, size_t n, size_t stride)
+json_t *wt__json_series_stride(const double *x, size_t n, size_t stride)
 {
     json_t *a = json_array();
-    for (size_t i = 0; a && i < n; i++) json_array_append_new(a, wt_json_number(x[i * stride]));
+    for (size_t i = 0; a && i < n; i++) json_array_append_new(a, wt__json_number(x[i * stride]));
     return a;
 }
 
-json_t *wt_json_series(const double *x, size_t n) { return wt_json_series_stride(x, n, 1); }
+json_t *wt__json_series(const double *x, size_t n) { return wt__json_series_stride(x, n, 1); }
 
-json_t *wt_json_vec3(wt_vec3 v)
+json_t *wt__json_vec3(wt_vec3 v)
 {
     json_t *a = json_array();
-    json_array_append_new(a, wt_json_number(v.x));
-    json_array_append_new(a, wt_json_number(v.y));
-    json_array_append_new(a, wt_json_number(v.z));
+    json_array_append_new(a, wt__json_number(v.x));
+    json_array_append_new(a, wt__json_number(v.y));
+    json_array_append_new(a, wt__json_number(v.z));
     return a;
 }
 
-json_t *wt_json_mat3(const double m[3][3])
+json_t *wt__json_mat3(const double m[3][3])
 {
     json_t *a = json_array();
-    for (int i = 0; i < 3; i++) json_array_append_new(a, wt_json_series(m[i], 3));
+    for (int i = 0; i < 3; i++) json_array_append_new(a, wt__json_series(m[i], 3));
     return a;
 }
 
@@ -439,8 +439,8 @@ wt_status wt_report_export(json_t *result, const char *section, wt_format f, cha
     /* the tract's VTK is the tube surface with its centre line; other sections' their path */
     case WT_FMT_VTK: s = is_tract ? export_vtk(result, sec, &b, err) : export_vtk_polyline(sec, section, &b, err); break;
     case WT_FMT_STL: s = export_stl(result, sec, &b, err); break;
-    case WT_FMT_PULSE: return wt_export_pulse(sec, buf, len, err);
-    case WT_FMT_BIOGEARS: return wt_export_biogears(sec, buf, len, err);
+    case WT_FMT_PULSE: return wt__export_pulse(sec, buf, len, err);
+    case WT_FMT_BIOGEARS: return wt__export_biogears(sec, buf, len, err);
     default: s = wt_error_set(err, WT_EUNSUPPORTED, "", "unknown format %d", (int)f); break;
     }
     if (s == WT_OK && b.failed) s = wt_error_set(err, WT_ENOMEM, "", "out of memory");

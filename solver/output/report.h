@@ -18,11 +18,11 @@
 /* wt_format, the format names and wt_report_export: include/wt/result.h. */
 
 /* New JSON arrays from C arrays (NaN and infinities become null: JSON has neither). */
-json_t *wt_json_series(const double *x, size_t n);
-json_t *wt_json_series_stride(const double *x, size_t n, size_t stride);
-json_t *wt_json_vec3(wt_vec3 v);
-json_t *wt_json_mat3(const double m[3][3]);
+json_t *wt__json_series(const double *x, size_t n);
+json_t *wt__json_series_stride(const double *x, size_t n, size_t stride);
+json_t *wt__json_vec3(wt_vec3 v);
+json_t *wt__json_mat3(const double m[3][3]);
 /* A real, or null when not finite. */
-json_t *wt_json_number(double x);
+json_t *wt__json_number(double x);
 
 #endif

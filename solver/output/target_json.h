@@ -8,6 +8,6 @@
 
 /* [{"region", "material" (name), "fluid", "volume_m3" (null when unbounded)}] (new reference;
  * NULL on allocation failure). */
-json_t *wt_target_regions_json(const wt_target *t);
+json_t *wt__target_regions_json(const wt_target *t);
 
 #endif

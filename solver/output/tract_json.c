@@ -24,51 +24,51 @@
         json_object_set_new(o, name, a_);                                                        \
     } while (0)
 
-json_t *wt_tract_to_json(const wt_tract *t, const wt_target *tg)
+json_t *wt__tract_to_json(const wt_tract *t, const wt_target *tg)
 {
     json_t *o = json_object();
     SERIES("s_m", json_real(S->s));
-    SERIES("centerline_m", wt_json_vec3(S->c));
-    SERIES("r_permanent_m", wt_json_number(S->r_perm));
-    SERIES("r_temporary_max_m", wt_json_number(S->r_tmax));
-    SERIES("r_initial_m", wt_json_number(S->r_initial));
-    SERIES("r_reference_m", wt_json_number(S->R_ref));
-    SERIES("r_damage_m", wt_json_number(S->r_damage));
-    SERIES("upper_m", wt_json_number(S->upper));
-    SERIES("lower_m", wt_json_number(S->lower));
-    SERIES("t_pass_s", wt_json_number(S->t_pass));
-    SERIES("t_temporary_max_s", wt_json_number(S->t_tmax));
-    SERIES("cutting_velocity_mps", wt_json_number(S->v_cut));
-    SERIES("lateral_velocity_mps", wt_json_number(S->v_lat));
-    SERIES("lateral_velocity_geometric_mps", wt_json_number(S->v_lat_geometric));
-    SERIES("tangent", wt_json_vec3(S->T));
-    SERIES("normal", wt_json_vec3(S->N));
+    SERIES("centerline_m", wt__json_vec3(S->c));
+    SERIES("r_permanent_m", wt__json_number(S->r_perm));
+    SERIES("r_temporary_max_m", wt__json_number(S->r_tmax));
+    SERIES("r_initial_m", wt__json_number(S->r_initial));
+    SERIES("r_reference_m", wt__json_number(S->R_ref));
+    SERIES("r_damage_m", wt__json_number(S->r_damage));
+    SERIES("upper_m", wt__json_number(S->upper));
+    SERIES("lower_m", wt__json_number(S->lower));
+    SERIES("t_pass_s", wt__json_number(S->t_pass));
+    SERIES("t_temporary_max_s", wt__json_number(S->t_tmax));
+    SERIES("cutting_velocity_mps", wt__json_number(S->v_cut));
+    SERIES("lateral_velocity_mps", wt__json_number(S->v_lat));
+    SERIES("lateral_velocity_geometric_mps", wt__json_number(S->v_lat_geometric));
+    SERIES("tangent", wt__json_vec3(S->T));
+    SERIES("normal", wt__json_vec3(S->N));
     {
         json_t *a = json_array();
         for (size_t k = 0; k < t->n; k++) {
             const wt_material *m =
-                tg && t->st[k].material >= 0 ? wt_target_material(tg, (size_t)t->st[k].material) : NULL;
+                tg && t->st[k].material >= 0 ? wt__target_material(tg, (size_t)t->st[k].material) : NULL;
             json_array_append_new(a, json_string(m ? m->name : "air"));
         }
         json_object_set_new(o, "material", a);
     }
     json_object_set_new(o, "length_m", json_real(t->length));
-    json_object_set_new(o, "entry_point_m", wt_json_vec3(t->entry));
-    json_object_set_new(o, "exit_point_m", wt_json_vec3(t->exit));
+    json_object_set_new(o, "entry_point_m", wt__json_vec3(t->entry));
+    json_object_set_new(o, "exit_point_m", wt__json_vec3(t->exit));
     json_object_set_new(o, "perforated", json_boolean(t->perforated));
-    json_object_set_new(o, "lateral_method", json_string(wt_lateral_method_names[t->lateral]));
-    json_object_set_new(o, "envelope", json_string(wt_envelope_mode_names[t->envelope]));
+    json_object_set_new(o, "lateral_method", json_string(wt__lateral_method_names[t->lateral]));
+    json_object_set_new(o, "envelope", json_string(wt__envelope_mode_names[t->envelope]));
     /* swept cross-sections */
     json_t *sec = json_object(), *ang = json_array(), *rs = json_array();
     for (size_t b = 0; b < t->bins; b++) json_array_append_new(ang, json_real(-M_PI + (b + 0.5) * 2 * M_PI / t->bins));
-    for (size_t k = 0; k < t->n; k++) json_array_append_new(rs, wt_json_series(t->st[k].section, t->bins));
+    for (size_t k = 0; k < t->n; k++) json_array_append_new(rs, wt__json_series(t->st[k].section, t->bins));
     json_object_set_new(sec, "angle_rad", ang);
     json_object_set_new(sec, "r_m", rs);
     json_object_set_new(o, "section", sec);
     /* temporary cavity r(s, t_pass + tau) */
     json_t *tmp = json_object(), *tau = json_array(), *rh = json_array();
     for (size_t j = 0; j < t->n_hist; j++) json_array_append_new(tau, json_real(t->tau[j]));
-    for (size_t k = 0; k < t->n; k++) json_array_append_new(rh, wt_json_series(t->st[k].hist, t->n_hist));
+    for (size_t k = 0; k < t->n; k++) json_array_append_new(rh, wt__json_series(t->st[k].hist, t->n_hist));
     json_object_set_new(tmp, "tau_s", tau);
     json_object_set_new(tmp, "r_m", rh);
     json_object_set_new(o, "temporary", tmp);
@@ -102,7 +102,7 @@ static json_t *reals(const double *x, size_t n)
     return a;
 }
 
-json_t *wt_bleeding_to_json(const wt_bleeding *b)
+json_t *wt__bleeding_to_json(const wt_bleeding *b)
 {
     json_t *o = json_object(), *op = json_array();
     for (size_t i = 0; i < b->n; i++) json_array_append_new(op, json_integer(b->open[i]));
@@ -112,7 +112,7 @@ json_t *wt_bleeding_to_json(const wt_bleeding *b)
     json_object_set_new(o, "flow_m3ps", reals(b->flow, b->n));
     json_object_set_new(o, "flow_always_open_m3ps", reals(b->flow_always_open, b->n));
     json_object_set_new(o, "conductance_m3ppas", reals(b->conductance, b->n));
-    json_object_set_new(o, "aperture_min_m", wt_json_series(b->aperture_min, b->n));
+    json_object_set_new(o, "aperture_min_m", wt__json_series(b->aperture_min, b->n));
     json_object_set_new(o, "open", op);
     json_object_set_new(o, "open_fraction", json_real(b->open_fraction));
     json_object_set_new(o, "volume_lost_m3", json_real(b->volume_lost));
@@ -122,7 +122,7 @@ json_t *wt_bleeding_to_json(const wt_bleeding *b)
     json_object_set_new(o, "beats", json_integer(b->beats));
     json_object_set_new(o, "period_s", json_real(b->period));
     json_object_set_new(o, "pericardial_pressure_pa", json_real(b->pericardial_pressure));
-    json_object_set_new(o, "wall_shear_modulus_pa", wt_json_number(b->wall_shear_modulus));
+    json_object_set_new(o, "wall_shear_modulus_pa", wt__json_number(b->wall_shear_modulus));
     json_object_set_new(o, "blood_viscosity_pas", json_real(b->blood_viscosity));
     json_object_set_new(o, "blood_density_kgpm3", json_real(b->blood_density));
     json_object_set_new(o, "export_interval_s", json_real(b->export_interval));
@@ -137,10 +137,10 @@ json_t *wt_bleeding_to_json(const wt_bleeding *b)
     for (size_t w = 0; w < b->n_walls; w++) {
         const wt_bleed_wall *W = &b->walls[w];
         json_t *wo = json_object();
-        json_object_set_new(wo, "s_m", wt_json_series(W->s, W->n));
-        json_object_set_new(wo, "r_permanent_m", wt_json_series(W->r_perm, W->n));
-        json_object_set_new(wo, "r_damage_m", wt_json_series(W->r_damage, W->n));
-        json_object_set_new(wo, "xi", wt_json_series(W->xi, W->n));
+        json_object_set_new(wo, "s_m", wt__json_series(W->s, W->n));
+        json_object_set_new(wo, "r_permanent_m", wt__json_series(W->r_perm, W->n));
+        json_object_set_new(wo, "r_damage_m", wt__json_series(W->r_damage, W->n));
+        json_object_set_new(wo, "xi", wt__json_series(W->xi, W->n));
         json_object_set_new(wo, "length_m", json_real(W->s[W->n - 1]));
         json_array_append_new(wa, wo);
     }
@@ -181,33 +181,33 @@ static void put_profile(json_t *o, const char *prefix, const wt_strain_profile *
         double v[N_STATE_KEYS];
         state_values(&p->final[k], p->max_over_time[k], v);
         for (size_t i = 0; i < N_STATE_KEYS; i++)
-            json_array_append_new(a[i], p->valid[k] ? wt_json_number(v[i]) : json_null());
+            json_array_append_new(a[i], p->valid[k] ? wt__json_number(v[i]) : json_null());
     }
 }
 
 static json_t *point_json(const wt_strain_point *q)
 {
     json_t *po = json_object();
-    json_object_set_new(po, "position_m", wt_json_vec3(wt_v3(q->position[0], q->position[1], q->position[2])));
-    json_object_set_new(po, "s_m", wt_json_number(q->s));
+    json_object_set_new(po, "position_m", wt__json_vec3(wt_v3(q->position[0], q->position[1], q->position[2])));
+    json_object_set_new(po, "s_m", wt__json_number(q->s));
     json_object_set_new(po, "station", q->station == WT_STRAIN_NO_STATION ? json_null() : json_integer((json_int_t)q->station));
-    json_object_set_new(po, "distance_m", wt_json_number(q->distance));
-    json_object_set_new(po, "reference_radius_m", wt_json_number(q->reference_radius));
+    json_object_set_new(po, "distance_m", wt__json_number(q->distance));
+    json_object_set_new(po, "reference_radius_m", wt__json_number(q->reference_radius));
     json_object_set_new(po, "offset_m", q->valid ? json_real(q->offset) : json_null());
     json_object_set_new(po, "inside_cavity", json_boolean(q->inside_cavity));
     json_object_set_new(po, "beyond_tract", json_boolean(q->beyond_tract));
     double v[N_STATE_KEYS];
     state_values(&q->final, q->max_over_time, v);
     for (size_t i = 0; i < N_STATE_KEYS; i++)
-        json_object_set_new(po, state_keys[i], q->valid ? wt_json_number(v[i]) : json_null());
+        json_object_set_new(po, state_keys[i], q->valid ? wt__json_number(v[i]) : json_null());
     return po;
 }
 
-json_t *wt_strain_to_json(const wt_strain_out *s)
+json_t *wt__strain_to_json(const wt_strain_out *s)
 {
     json_t *o = json_object();
     json_object_set_new(o, "model", json_string("lame"));
-    json_object_set_new(o, "outer", json_string(wt_strain_outer_names[s->outer]));
+    json_object_set_new(o, "outer", json_string(wt__strain_outer_names[s->outer]));
     json_object_set_new(o, "s_m", reals(s->s, s->n));
     put_profile(o, "wall_", &s->wall, s->n);
     json_t *offs = json_array();

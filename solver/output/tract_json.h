@@ -11,8 +11,8 @@
 #include "strain.h"
 
 /* tg may be NULL (material names then "air"). */
-json_t *wt_tract_to_json(const wt_tract *t, const wt_target *tg);
-json_t *wt_strain_to_json(const wt_strain_out *s);
-json_t *wt_bleeding_to_json(const wt_bleeding *b);
+json_t *wt__tract_to_json(const wt_tract *t, const wt_target *tg);
+json_t *wt__strain_to_json(const wt_strain_out *s);
+json_t *wt__bleeding_to_json(const wt_bleeding *b);
 
 #endif

@@ -9,7 +9,7 @@
 
 /* The "trajectory" section (series of every sample; target may be NULL) and the summary
  * fields of the "penetration" section (added to pen). New references / borrowed pen. */
-json_t *wt_traj_to_json(const wt_traj *tr, const wt_target *target);
-void wt_traj_summary_json(const wt_traj *tr, json_t *pen);
+json_t *wt__traj_to_json(const wt_traj *tr, const wt_target *target);
+void wt__traj_summary_json(const wt_traj *tr, json_t *pen);
 
 #endif

@@ -42,7 +42,7 @@ static void add(json_t *warnings, const char *code, const char *path, const char
 
 static int outside(double x, double lo, double hi) { return isfinite(x) && (x < lo || x > hi); }
 
-void wt_warnings_validity(const wt_validity *v, json_t *warnings)
+void wt__warnings_validity(const wt_validity *v, json_t *warnings)
 {
     if (v->v_cal_hi > v->v_cal_lo && outside(v->velocity, v->v_cal_lo, v->v_cal_hi))
         add(warnings, "velocity_outside_calibration", "/impact/velocity",

@@ -15,6 +15,6 @@ typedef struct wt_validity {
 } wt_validity;
 
 /* Appends to warnings (a JSON array, borrowed) an entry for each check v fails. */
-void wt_warnings_validity(const wt_validity *v, json_t *warnings);
+void wt__warnings_validity(const wt_validity *v, json_t *warnings);
 
 #endif

@@ -136,11 +136,11 @@ static int put_model_info(json_t *sec, const wt_waves_out *o)
     return bad;
 }
 
-json_t *wt_waves_out_json(const wt_waves_out *o, const wt_waves_spec *s)
+json_t *wt__waves_out_json(const wt_waves_out *o, const wt_waves_spec *s)
 {
     json_t *sec = json_object(), *stations = json_array();
     int bad = !sec || !stations;
-    if (!bad) bad |= put(sec, "model", json_string(wt_waves_model_names[s->model]));
+    if (!bad) bad |= put(sec, "model", json_string(wt__waves_model_names[s->model]));
     if (!bad) bad |= put(sec, "frequencies_hz", column(o->frequencies_hz, o->n_freq));
     for (size_t i = 0; i < o->n_stations && !bad; i++) {
         const wt_waves_station_out *st = &o->stations[i];

@@ -7,6 +7,6 @@
 #include "waves.h"
 
 /* The section for result o of spec s (new reference, NULL on allocation failure). */
-json_t *wt_waves_out_json(const wt_waves_out *o, const wt_waves_spec *s);
+json_t *wt__waves_out_json(const wt_waves_out *o, const wt_waves_spec *s);
 
 #endif

@@ -38,7 +38,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-const char *const wt_shape_names[] = {"sphere", "disc", "cylinder", "cut_cylinder", "mesh", NULL};
+const char *const wt__shape_names[] = {"sphere", "disc", "cylinder", "cut_cylinder", "mesh", NULL};
 
 /* The platelet's rim profile g(φ) = K Σ A_k cos(n_k φ + p_k) (seed §1: "the mean amplitude δ
  * of the irregular boundary is user specified"). Fixed, deterministic, zero mean; K makes the
@@ -179,7 +179,7 @@ static double rim_r_cs(const wt_body *b, double c, double s, double *dr)
 
 static double rim_r(const wt_body *b, double phi, double *dr) { return rim_r_cs(b, cos(phi), sin(phi), dr); }
 
-double wt_body_disc_radius(const wt_body *b, double phi, double *dr_dphi)
+double wt__body_disc_radius(const wt_body *b, double phi, double *dr_dphi)
 {
     if (b->spec.shape != WT_SHAPE_DISC) {
         if (dr_dphi) *dr_dphi = 0;
@@ -694,7 +694,7 @@ static double disc_dist2_fn(double phi, void *p)
     return d->x2 + y * y + z * z;
 }
 
-double wt_body_support(const wt_body *b, wt_vec3 d, wt_vec3 *pt)
+double wt__body_support(const wt_body *b, wt_vec3 d, wt_vec3 *pt)
 {
     double a = b->a, best = -INFINITY;
     wt_vec3 bp = wt_v3(0, 0, 0);
@@ -926,7 +926,7 @@ static wt_status presented(wt_body *b)
     return WT_OK;
 }
 
-wt_status wt_body_create(const wt_body_spec *spec, wt_body **out, wt_error *err)
+wt_status wt__body_create(const wt_body_spec *spec, wt_body **out, wt_error *err)
 {
     *out = NULL;
     wt_body *b = calloc(1, sizeof *b);
@@ -951,7 +951,7 @@ wt_status wt_body_create(const wt_body_spec *spec, wt_body **out, wt_error *err)
         b->gl = NULL;
     }
     if (s != WT_OK) {
-        wt_body_free(b);
+        wt__body_free(b);
         return s;
     }
     presented(b);
@@ -961,7 +961,7 @@ wt_status wt_body_create(const wt_body_spec *spec, wt_body **out, wt_error *err)
     return WT_OK;
 }
 
-void wt_body_free(wt_body *b)
+void wt__body_free(wt_body *b)
 {
     if (!b) return;
     free(b->els);
@@ -972,19 +972,19 @@ void wt_body_free(wt_body *b)
     free(b);
 }
 
-const wt_body_spec *wt_body_get_spec(const wt_body *b) { return &b->spec; }
-double wt_body_mass(const wt_body *b) { return b->mass; }
-double wt_body_volume(const wt_body *b) { return b->volume; }
-double wt_body_density(const wt_body *b) { return b->density; }
-double wt_body_surface_area(const wt_body *b) { return b->area; }
-wt_vec3 wt_body_center_of_mass(const wt_body *b) { return b->com; }
-void wt_body_inertia(const wt_body *b, double inertia[3][3]) { memcpy(inertia, b->inertia, sizeof b->inertia); }
-void wt_body_inertia_inverse(const wt_body *b, double inv[3][3]) { memcpy(inv, b->inv, sizeof b->inv); }
-double wt_body_presented_area(const wt_body *b) { return b->presented_area; }
-double wt_body_presented_diameter(const wt_body *b) { return b->presented_diameter; }
-double wt_body_bounding_radius(const wt_body *b) { return b->bounding_radius; }
+const wt_body_spec *wt__body_get_spec(const wt_body *b) { return &b->spec; }
+double wt__body_mass(const wt_body *b) { return b->mass; }
+double wt__body_volume(const wt_body *b) { return b->volume; }
+double wt__body_density(const wt_body *b) { return b->density; }
+double wt__body_surface_area(const wt_body *b) { return b->area; }
+wt_vec3 wt__body_center_of_mass(const wt_body *b) { return b->com; }
+void wt__body_inertia(const wt_body *b, double inertia[3][3]) { memcpy(inertia, b->inertia, sizeof b->inertia); }
+void wt__body_inertia_inverse(const wt_body *b, double inv[3][3]) { memcpy(inv, b->inv, sizeof b->inv); }
+double wt__body_presented_area(const wt_body *b) { return b->presented_area; }
+double wt__body_presented_diameter(const wt_body *b) { return b->presented_diameter; }
+double wt__body_bounding_radius(const wt_body *b) { return b->bounding_radius; }
 
-wt_status wt_body_principal(const wt_body *b, double moments_out[3], wt_vec3 axes[3])
+wt_status wt__body_principal(const wt_body *b, double moments_out[3], wt_vec3 axes[3])
 {
     double m[9], v[9], e[3];
     for (int i = 0; i < 3; i++)
@@ -1006,15 +1006,15 @@ wt_status wt_body_principal(const wt_body *b, double moments_out[3], wt_vec3 axe
     return WT_OK;
 }
 
-size_t wt_body_elements(const wt_body *b, const wt_surface_element **els)
+size_t wt__body_elements(const wt_body *b, const wt_surface_element **els)
 {
     *els = b->els;
     return b->n_els;
 }
 
-size_t wt_body_face_count(const wt_body *b) { return b->n_faces; }
+size_t wt__body_face_count(const wt_body *b) { return b->n_faces; }
 
-const char *wt_body_face_name(const wt_body *b, int face)
+const char *wt__body_face_name(const wt_body *b, int face)
 {
     if (face < 0 || (size_t)face >= b->n_faces) return NULL;
     switch (b->spec.shape) {
@@ -1031,13 +1031,13 @@ const char *wt_body_face_name(const wt_body *b, int face)
     }
 }
 
-double wt_body_face_area(const wt_body *b, int face)
+double wt__body_face_area(const wt_body *b, int face)
 {
     if (face < 0 || (size_t)face >= b->n_faces) return NAN;
     return b->face_area[face];
 }
 
-void wt_body_face_elements(const wt_body *b, int face, size_t *first, size_t *count)
+void wt__body_face_elements(const wt_body *b, int face, size_t *first, size_t *count)
 {
     if (face < 0 || (size_t)face >= b->n_faces) {
         *first = *count = 0;
@@ -1047,13 +1047,13 @@ void wt_body_face_elements(const wt_body *b, int face, size_t *first, size_t *co
     *count = b->face_n[face];
 }
 
-size_t wt_body_key_points(const wt_body *b, const wt_vec3 **pts)
+size_t wt__body_key_points(const wt_body *b, const wt_vec3 **pts)
 {
     *pts = b->keys;
     return b->n_keys;
 }
 
-const char *wt_body_key_point_name(const wt_body *b, size_t i) { return i < b->n_keys ? b->key_names[i] : NULL; }
+const char *wt__body_key_point_name(const wt_body *b, size_t i) { return i < b->n_keys ? b->key_names[i] : NULL; }
 
 /* ---- tessellation ----------------------------------------------------------------------- */
 
@@ -1107,7 +1107,7 @@ static void tess_t(tess *ts, unsigned i, unsigned j, unsigned k, wt_vec3 hint)
     ts->nt++;
 }
 
-wt_status wt_body_tessellate(const wt_body *b, int segments, wt_mesh **out)
+wt_status wt__body_tessellate(const wt_body *b, int segments, wt_mesh **out)
 {
     *out = NULL;
     if (segments < 8) return WT_EINVAL;
@@ -1177,16 +1177,16 @@ wt_status wt_mesh_properties_of(const wt_mesh *m, wt_mesh_properties *out, wt_er
     wt_body_spec spec = {.shape = WT_SHAPE_MESH, .mesh = m, .density = 1.0, .mass = NAN, .cut_angle = NAN,
                          .short_length = NAN, .surface_elements = 0};
     wt_body *b = NULL;
-    wt_status s = wt_body_create(&spec, &b, err);
+    wt_status s = wt__body_create(&spec, &b, err);
     if (s != WT_OK) return s;
-    wt_vec3 g = wt_body_center_of_mass(b);
-    out->volume = wt_body_volume(b);
-    out->area = wt_body_surface_area(b);
+    wt_vec3 g = wt__body_center_of_mass(b);
+    out->volume = wt__body_volume(b);
+    out->area = wt__body_surface_area(b);
     out->center_of_mass[0] = g.x;
     out->center_of_mass[1] = g.y;
     out->center_of_mass[2] = g.z;
-    out->presented_diameter = wt_body_presented_diameter(b);
-    wt_body_inertia(b, out->inertia_per_density);
-    wt_body_free(b);
+    out->presented_diameter = wt__body_presented_diameter(b);
+    wt__body_inertia(b, out->inertia_per_density);
+    wt__body_free(b);
     return WT_OK;
 }

@@ -43,7 +43,7 @@ typedef enum wt_shape {
 } wt_shape;
 
 /* "sphere", "disc", ... (NULL-terminated, indexable by wt_shape). */
-extern const char *const wt_shape_names[];
+extern const char *const wt__shape_names[];
 
 /* A sensible surface-element count for a 6-DOF solve (the case default), and the largest
  * accepted. */
@@ -70,7 +70,7 @@ typedef struct wt_body_spec {
 typedef struct wt_surface_element {
     wt_vec3 p, n;
     double area;
-    int face; /* which smooth face it belongs to (see wt_body_face_name) */
+    int face; /* which smooth face it belongs to (see wt__body_face_name) */
     wt_vec3 r, rxn;
 } wt_surface_element;
 
@@ -95,47 +95,47 @@ typedef struct wt_body wt_body;
  * WT_EINVAL (missing or inconsistent field, invalid mesh), WT_ERANGE (a value outside its
  * range), WT_ETOOBIG (surface_elements, or a mesh's triangles, over WT_BODY_MAX_ELEMENTS: a mesh
  * gets at least one element per triangle), WT_EUNSUPPORTED (unknown
- * shape), WT_ENOMEM. *out is owned by the caller (wt_body_free). */
-wt_status wt_body_create(const wt_body_spec *spec, wt_body **out, wt_error *err);
-void wt_body_free(wt_body *b);
+ * shape), WT_ENOMEM. *out is owned by the caller (wt__body_free). */
+wt_status wt__body_create(const wt_body_spec *spec, wt_body **out, wt_error *err);
+void wt__body_free(wt_body *b);
 
 /* The spec as given, except: cut_angle resolved (from short_length when it was NaN),
  * edge_amplitude 0 instead of NaN, mesh pointing to the body's own copy. */
-const wt_body_spec *wt_body_get_spec(const wt_body *b);
-double wt_body_mass(const wt_body *b);     /* kg */
-double wt_body_volume(const wt_body *b);   /* m3 (0 for the lamina) */
-double wt_body_density(const wt_body *b);  /* kg/m3 (NaN for the lamina, whose volume is 0) */
-double wt_body_surface_area(const wt_body *b); /* m2, exact */
-wt_vec3 wt_body_center_of_mass(const wt_body *b); /* m, body frame */
+const wt_body_spec *wt__body_get_spec(const wt_body *b);
+double wt__body_mass(const wt_body *b);     /* kg */
+double wt__body_volume(const wt_body *b);   /* m3 (0 for the lamina) */
+double wt__body_density(const wt_body *b);  /* kg/m3 (NaN for the lamina, whose volume is 0) */
+double wt__body_surface_area(const wt_body *b); /* m2, exact */
+wt_vec3 wt__body_center_of_mass(const wt_body *b); /* m, body frame */
 /* Inertia about the centre of mass along the body axes, matrix form (Eq. 1-16: products of
  * inertia enter with a minus sign off the diagonal), kg m2. */
-void wt_body_inertia(const wt_body *b, double inertia[3][3]);
+void wt__body_inertia(const wt_body *b, double inertia[3][3]);
 /* Its inverse (1/(kg m2)). */
-void wt_body_inertia_inverse(const wt_body *b, double inv[3][3]);
+void wt__body_inertia_inverse(const wt_body *b, double inv[3][3]);
 /* Principal moments (ascending, kg m2) and axes (axes[i] is the unit vector of moments[i] in
  * the body frame, right-handed set). WT_ESOLVER when the eigensolver fails. */
-wt_status wt_body_principal(const wt_body *b, double moments[3], wt_vec3 axes[3]);
+wt_status wt__body_principal(const wt_body *b, double moments[3], wt_vec3 axes[3]);
 /* Area of the body's projection on the plane normal to its x axis (m2) and the diameter of the
  * circle of that area (m): the D of the seed's (D/D_r)^2 scaling (Table 1, Eq. 1-13). Sphere,
  * cylinder, cut cylinder: πa^2; disc: its face area; mesh: (1/2) ∫|n_x| dS, exact when every
  * line parallel to x crosses the surface at most twice (an upper bound otherwise). */
-double wt_body_presented_area(const wt_body *b);
-double wt_body_presented_diameter(const wt_body *b);
+double wt__body_presented_area(const wt_body *b);
+double wt__body_presented_diameter(const wt_body *b);
 /* Largest distance from the centre of mass to a point of the body (m). */
-double wt_body_bounding_radius(const wt_body *b);
+double wt__body_bounding_radius(const wt_body *b);
 /* Support function: the largest d.p over the points p of the body (body frame, d need not be a
  * unit vector); *pt (may be NULL) receives a point where it is reached. */
-double wt_body_support(const wt_body *b, wt_vec3 d, wt_vec3 *pt);
+double wt__body_support(const wt_body *b, wt_vec3 d, wt_vec3 *pt);
 
 /* Surface elements (borrowed array, n returned), grouped by face in face order. */
-size_t wt_body_elements(const wt_body *b, const wt_surface_element **els);
+size_t wt__body_elements(const wt_body *b, const wt_surface_element **els);
 /* Faces: their number, a name ("base", "cut", "side", "side_cut", "top", "sphere", "back",
  * "front", "rim", "triangle"), exact area (m2) and the range of their elements. An invalid face
  * gives NULL / NaN / an empty range. */
-size_t wt_body_face_count(const wt_body *b);
-const char *wt_body_face_name(const wt_body *b, int face);
-double wt_body_face_area(const wt_body *b, int face);
-void wt_body_face_elements(const wt_body *b, int face, size_t *first, size_t *count);
+size_t wt__body_face_count(const wt_body *b);
+const char *wt__body_face_name(const wt_body *b, int face);
+double wt__body_face_area(const wt_body *b, int face);
+void wt__body_face_elements(const wt_body *b, int face, size_t *first, size_t *count);
 
 /* Key points used to trace the swept cavity (seed §2.2.4, Figure 31), body frame. The first
  * four lie in the plane z = 0 and are the seed's: for a cut cylinder the corners of the
@@ -146,17 +146,17 @@ void wt_body_face_elements(const wt_body *b, int face, size_t *first, size_t *co
  * its section corners the same way (front/back faces at x = ±t/2).
  * A sphere gives (±r, 0, 0), (0, ±r, 0), then (0, 0, ±r); a mesh the vertices extreme along
  * +x, +y, -x, -y, then +z, -z. */
-size_t wt_body_key_points(const wt_body *b, const wt_vec3 **pts);
-const char *wt_body_key_point_name(const wt_body *b, size_t i); /* NULL past the end */
+size_t wt__body_key_points(const wt_body *b, const wt_vec3 **pts);
+const char *wt__body_key_point_name(const wt_body *b, size_t i); /* NULL past the end */
 
 /* A closed triangulated copy of the body's surface with `segments` divisions around the axis
  * (>= 8; a sphere also gets segments/2 latitude bands), vertices on the true surface (an
  * inscribed polyhedron), for output (STL, VTK) and for independent checks of the mass
  * properties. A mesh body returns a copy of its mesh. Errors: WT_EINVAL (segments < 8),
  * WT_EUNSUPPORTED (the zero-thickness lamina has no volume to enclose), WT_ENOMEM. */
-wt_status wt_body_tessellate(const wt_body *b, int segments, wt_mesh **out);
+wt_status wt__body_tessellate(const wt_body *b, int segments, wt_mesh **out);
 
 /* The disc's rim radius r(φ) = a + δ g(φ) (m) and dr/dφ; for other shapes r = diameter/2, 0. */
-double wt_body_disc_radius(const wt_body *b, double phi, double *dr_dphi);
+double wt__body_disc_radius(const wt_body *b, double phi, double *dr_dphi);
 
 #endif

@@ -23,15 +23,15 @@ wt_status wt__study_parse_any_quantity(wt_parser *p, json_t *v, wt_dim *dim, dou
 {
     if (json_is_number(v)) {
         *si = json_number_value(v);
-        if (!isfinite(*si)) return wt_parser_fail(p, NULL, WT_EINVAL, "must be a finite number");
+        if (!isfinite(*si)) return wt__parser_fail(p, NULL, WT_EINVAL, "must be a finite number");
         return WT_OK;
     }
-    if (!json_is_string(v)) return wt_parser_fail(p, NULL, WT_EINVAL, "must be a number or a string with a unit");
+    if (!json_is_string(v)) return wt__parser_fail(p, NULL, WT_EINVAL, "must be a number or a string with a unit");
     char why[160];
     const char *text = json_string_value(v);
     if (*dim != WT_DIM_COUNT) {
         wt_status s = wt_quantity_parse(text, *dim, si, why, sizeof why);
-        return s == WT_OK ? s : wt_parser_fail(p, NULL, s, "%s (the variable's other values are a %s)", why, wt_dim_name(*dim));
+        return s == WT_OK ? s : wt__parser_fail(p, NULL, s, "%s (the variable's other values are a %s)", why, wt_dim_name(*dim));
     }
     for (int d = 0; d < WT_DIM_COUNT; d++)
         if (wt_quantity_parse(text, (wt_dim)d, si, NULL, 0) == WT_OK) {
@@ -39,7 +39,7 @@ wt_status wt__study_parse_any_quantity(wt_parser *p, json_t *v, wt_dim *dim, dou
             return WT_OK;
         }
     wt_status s = wt_quantity_parse(text, WT_DIM_NONE, si, why, sizeof why);
-    return wt_parser_fail(p, NULL, s == WT_OK ? WT_EUNIT : s, "'%s' is not a quantity: %s", text, why);
+    return wt__parser_fail(p, NULL, s == WT_OK ? WT_EUNIT : s, "'%s' is not a quantity: %s", text, why);
 }
 
 /* A member quantity of obj (required unless dflt is given). */
@@ -49,11 +49,11 @@ wt_status wt__study_quantity_member(wt_parser *p, json_t *obj, const char *key, 
     json_t *v = json_object_get(obj, key);
     if (!v) {
         *out = dflt;
-        return required ? wt_parser_fail(p, key, WT_EINVAL, "is required") : WT_OK;
+        return required ? wt__parser_fail(p, key, WT_EINVAL, "is required") : WT_OK;
     }
-    wt_parser_push(p, key);
+    wt__parser_push(p, key);
     wt_status s = wt__study_parse_any_quantity(p, v, dim, out);
-    wt_parser_pop(p);
+    wt__parser_pop(p);
     return s;
 }
 
@@ -61,13 +61,13 @@ static wt_status parse_values(wt_parser *p, json_t *arr, wt_dim *dim, double **o
 {
     size_t m = json_array_size(arr);
     *out = calloc(m ? m : 1, sizeof **out);
-    if (!*out) return wt_parser_fail(p, NULL, WT_ENOMEM, "out of memory");
+    if (!*out) return wt__parser_fail(p, NULL, WT_ENOMEM, "out of memory");
     *n = m;
     wt_status s = WT_OK;
     for (size_t i = 0; s == WT_OK && i < m; i++) {
-        wt_parser_push_index(p, i);
+        wt__parser_push_index(p, i);
         s = wt__study_parse_any_quantity(p, json_array_get(arr, i), dim, &(*out)[i]);
-        wt_parser_pop(p);
+        wt__parser_pop(p);
     }
     return s;
 }
@@ -76,23 +76,23 @@ static wt_status parse_range(wt_parser *p, json_t *v, wt_study_var *var, wt_dim 
 {
     json_t *range;
     long count = 0;
-    wt_status s = wt_parse_array(p, v, "range", WT_P_REQUIRED, 2, 2, &range);
-    if (s == WT_OK) s = wt_parse_int(p, v, "count", WT_P_REQUIRED, 1, WT_STUDY_MAX_MEMBERS, 0, &count, NULL);
+    wt_status s = wt__parse_array(p, v, "range", WT_P_REQUIRED, 2, 2, &range);
+    if (s == WT_OK) s = wt__parse_int(p, v, "count", WT_P_REQUIRED, 1, WT_STUDY_MAX_MEMBERS, 0, &count, NULL);
     double lo = 0, hi = 0;
     if (s == WT_OK) {
-        wt_parser_push(p, "range");
-        wt_parser_push_index(p, 0);
+        wt__parser_push(p, "range");
+        wt__parser_push_index(p, 0);
         s = wt__study_parse_any_quantity(p, json_array_get(range, 0), dim, &lo);
-        wt_parser_pop(p);
-        wt_parser_push_index(p, 1);
+        wt__parser_pop(p);
+        wt__parser_push_index(p, 1);
         if (s == WT_OK) s = wt__study_parse_any_quantity(p, json_array_get(range, 1), dim, &hi);
-        wt_parser_pop(p);
-        wt_parser_pop(p);
+        wt__parser_pop(p);
+        wt__parser_pop(p);
     }
-    if (s == WT_OK && count == 1 && lo != hi) s = wt_parser_fail(p, "count", WT_ERANGE, "must be >= 2 for a range with two ends");
+    if (s == WT_OK && count == 1 && lo != hi) s = wt__parser_fail(p, "count", WT_ERANGE, "must be >= 2 for a range with two ends");
     if (s != WT_OK) return s;
     var->values = malloc((size_t)count * sizeof *var->values);
-    if (!var->values) return wt_parser_fail(p, NULL, WT_ENOMEM, "out of memory");
+    if (!var->values) return wt__parser_fail(p, NULL, WT_ENOMEM, "out of memory");
     var->n_values = (size_t)count;
     for (long i = 0; i < count; i++) var->values[i] = count == 1 ? lo : lo + (hi - lo) * (double)i / (double)(count - 1);
     return WT_OK;
@@ -101,24 +101,24 @@ static wt_status parse_range(wt_parser *p, json_t *v, wt_study_var *var, wt_dim 
 static wt_status parse_variable(wt_parser *p, json_t *v, wt_study *st, wt_study_var *var)
 {
     static const char *const keys[] = {"path", "values", "range", "count", "distribution", "retardation", NULL};
-    wt_status s = json_is_object(v) ? wt_parse_check_keys(p, v, keys) : wt_parser_fail(p, NULL, WT_EINVAL, "must be an object");
+    wt_status s = json_is_object(v) ? wt__parse_check_keys(p, v, keys) : wt__parser_fail(p, NULL, WT_EINVAL, "must be an object");
     if (s != WT_OK) return s;
     if (json_object_get(v, "retardation")) return wt__study_parse_calibration_var(p, v, st, var);
-    s = wt_parse_string(p, v, "path", NULL, var->path, sizeof var->path, NULL);
-    if (s == WT_OK && var->path[0] != '/') s = wt_parser_fail(p, "path", WT_EINVAL, "must be a JSON pointer starting with '/'");
+    s = wt__parse_string(p, v, "path", NULL, var->path, sizeof var->path, NULL);
+    if (s == WT_OK && var->path[0] != '/') s = wt__parser_fail(p, "path", WT_EINVAL, "must be a JSON pointer starting with '/'");
     int given = !!json_object_get(v, "values") + !!json_object_get(v, "range") + !!json_object_get(v, "distribution");
-    if (s == WT_OK && given != 1) s = wt_parser_fail(p, NULL, WT_EINVAL, "give one of values, range (with count) or distribution");
+    if (s == WT_OK && given != 1) s = wt__parser_fail(p, NULL, WT_EINVAL, "give one of values, range (with count) or distribution");
     if (s == WT_OK && json_object_get(v, "count") && !json_object_get(v, "range"))
-        s = wt_parser_fail(p, "count", WT_EINVAL, "goes with a range");
+        s = wt__parser_fail(p, "count", WT_EINVAL, "goes with a range");
     if (s != WT_OK) return s;
     wt_dim dim = WT_DIM_COUNT;
     json_t *arr;
     if (json_object_get(v, "values")) {
         var->kind = WT_VAR_VALUES;
-        s = wt_parse_array(p, v, "values", WT_P_REQUIRED, 1, 1000000, &arr);
-        wt_parser_push(p, "values");
+        s = wt__parse_array(p, v, "values", WT_P_REQUIRED, 1, 1000000, &arr);
+        wt__parser_push(p, "values");
         if (s == WT_OK) s = parse_values(p, arr, &dim, &var->values, &var->n_values);
-        wt_parser_pop(p);
+        wt__parser_pop(p);
     } else if (json_object_get(v, "range")) {
         var->kind = WT_VAR_VALUES;
         var->from_range = 1;
@@ -136,16 +136,16 @@ static wt_status parse_variable(wt_parser *p, json_t *v, wt_study *st, wt_study_
 static wt_status parse_variables(wt_parser *p, json_t *doc, wt_study *st)
 {
     json_t *arr;
-    wt_status s = wt_parse_array(p, doc, "variables", WT_P_REQUIRED, 1, WT_STUDY_MAX_VARS, &arr);
+    wt_status s = wt__parse_array(p, doc, "variables", WT_P_REQUIRED, 1, WT_STUDY_MAX_VARS, &arr);
     if (s != WT_OK) return s;
-    wt_parser_push(p, "variables");
+    wt__parser_push(p, "variables");
     for (size_t j = 0; s == WT_OK && j < json_array_size(arr); j++) {
         wt_study_var *var = &st->vars[j];
         var->first_input = st->n_inputs;
         var->first_dim = st->n_dims;
-        wt_parser_push_index(p, j);
+        wt__parser_push_index(p, j);
         s = parse_variable(p, json_array_get(arr, j), st, var);
-        wt_parser_pop(p);
+        wt__parser_pop(p);
         st->n_vars = j + 1;
         if (s != WT_OK) break;
         size_t cols = var->kind == WT_VAR_CALIBRATION ? 3 : 1;
@@ -159,7 +159,7 @@ static wt_status parse_variables(wt_parser *p, json_t *doc, wt_study *st)
         st->n_inputs += cols;
         st->n_dims += var->n_dims;
     }
-    wt_parser_pop(p);
+    wt__parser_pop(p);
     return s;
 }
 
@@ -180,14 +180,14 @@ static wt_status design_size(wt_parser *p, wt_study *st)
     } else {
         size_t dims = st->design == WT_DESIGN_SALTELLI ? 2 * st->n_dims : st->n_dims;
         if ((st->design == WT_DESIGN_SOBOL || st->design == WT_DESIGN_SALTELLI) && dims > WT_SOBOL_MAX_DIM)
-            return wt_parser_fail(p, "kind", WT_EUNSUPPORTED, "the Sobol' sequence has at most %d dimensions; this design needs %zu",
+            return wt__parser_fail(p, "kind", WT_EUNSUPPORTED, "the Sobol' sequence has at most %d dimensions; this design needs %zu",
                                   WT_SOBOL_MAX_DIM, dims);
         if (st->design == WT_DESIGN_SALTELLI && st->n_dims == 0)
-            return wt_parser_fail(p, "kind", WT_EINVAL, "the saltelli design needs at least one variable with a distribution");
+            return wt__parser_fail(p, "kind", WT_EINVAL, "the saltelli design needs at least one variable with a distribution");
         n = (double)st->samples * (st->design == WT_DESIGN_SALTELLI ? (double)(st->n_dims + 2) : 1.0);
     }
     if (n > (double)WT_STUDY_MAX_MEMBERS)
-        return wt_parser_fail(p, st->design == WT_DESIGN_GRID ? "kind" : "samples", WT_ETOOBIG,
+        return wt__parser_fail(p, st->design == WT_DESIGN_GRID ? "kind" : "samples", WT_ETOOBIG,
                               "the study would have %.0f members; at most %ld are allowed", n, WT_STUDY_MAX_MEMBERS);
     st->size = (size_t)n;
     return WT_OK;
@@ -197,29 +197,29 @@ static wt_status parse_design(wt_parser *p, json_t *doc, wt_study *st)
 {
     static const char *const keys[] = {"kind", "samples", "seed", NULL};
     json_t *d, *unused;
-    wt_status s = wt_parse_enter(p, doc, "design", WT_P_REQUIRED, keys, NULL, &d, &unused);
+    wt_status s = wt__parse_enter(p, doc, "design", WT_P_REQUIRED, keys, NULL, &d, &unused);
     if (s != WT_OK) return s;
     int kind = 0;
     long samples = 0, seed = 0;
-    s = wt_parse_enum(p, d, "kind", design_names, -1, &kind, NULL);
+    s = wt__parse_enum(p, d, "kind", design_names, -1, &kind, NULL);
     st->design = (wt_design_kind)kind;
     if (s == WT_OK && kind != WT_DESIGN_GRID)
-        s = wt_parse_int(p, d, "samples", WT_P_REQUIRED, 1, 1000L * WT_STUDY_MAX_MEMBERS, 0, &samples, NULL);
+        s = wt__parse_int(p, d, "samples", WT_P_REQUIRED, 1, 1000L * WT_STUDY_MAX_MEMBERS, 0, &samples, NULL);
     else if (s == WT_OK && json_object_get(d, "samples"))
-        s = wt_parser_fail(p, "samples", WT_EINVAL, "a grid has as many members as its values cross; drop samples");
-    if (s == WT_OK) s = wt_parse_int(p, d, "seed", 0, 0, 4294967295L, 1, &seed, NULL);
+        s = wt__parser_fail(p, "samples", WT_EINVAL, "a grid has as many members as its values cross; drop samples");
+    if (s == WT_OK) s = wt__parse_int(p, d, "seed", 0, 0, 4294967295L, 1, &seed, NULL);
     st->samples = (size_t)samples;
     st->seed = (unsigned long)seed;
     long misfit = s == WT_OK && kind == WT_DESIGN_GRID ? grid_misfit(st) : -1;
     if (s == WT_OK && misfit < 0) s = design_size(p, st);
-    wt_parser_pop(p);
+    wt__parser_pop(p);
     if (misfit >= 0) {
-        wt_parser_push(p, "variables");
-        wt_parser_push_index(p, (size_t)misfit);
-        s = wt_parser_fail(p, st->vars[misfit].kind == WT_VAR_CALIBRATION ? "retardation" : "distribution", WT_EINVAL,
+        wt__parser_push(p, "variables");
+        wt__parser_push_index(p, (size_t)misfit);
+        s = wt__parser_fail(p, st->vars[misfit].kind == WT_VAR_CALIBRATION ? "retardation" : "distribution", WT_EINVAL,
                            "a grid design takes values or a range; draw distributions with random, lhs, sobol or saltelli");
-        wt_parser_pop(p);
-        wt_parser_pop(p);
+        wt__parser_pop(p);
+        wt__parser_pop(p);
     }
     return s;
 }
@@ -233,46 +233,46 @@ static wt_status parse_response(wt_parser *p, json_t *v, const json_t *outputs, 
     if (json_is_string(v)) {
         snprintf(r->path, sizeof r->path, "%s", json_string_value(v));
     } else if (json_is_object(v)) {
-        s = wt_parse_check_keys(p, v, keys);
-        if (s == WT_OK) s = wt_parse_string(p, v, "path", NULL, r->path, sizeof r->path, NULL);
-        if (s == WT_OK) s = wt_parse_enum(p, v, "reduce", reduces, 0, &reduce, NULL);
+        s = wt__parse_check_keys(p, v, keys);
+        if (s == WT_OK) s = wt__parse_string(p, v, "path", NULL, r->path, sizeof r->path, NULL);
+        if (s == WT_OK) s = wt__parse_enum(p, v, "reduce", reduces, 0, &reduce, NULL);
     } else {
-        s = wt_parser_fail(p, NULL, WT_EINVAL, "must be a JSON pointer into the result or {\"path\", \"reduce\"}");
+        s = wt__parser_fail(p, NULL, WT_EINVAL, "must be a JSON pointer into the result or {\"path\", \"reduce\"}");
     }
     if (s != WT_OK) return s;
     r->reduce = (wt_reduce)reduce;
     snprintf(r->name, sizeof r->name, "%s%s%s", r->path, reduce ? ":" : "", reduce ? reduces[reduce] : "");
-    if (r->path[0] != '/' || !r->path[1]) return wt_parser_fail(p, NULL, WT_EINVAL, "must be a JSON pointer such as /penetration/depth_m");
+    if (r->path[0] != '/' || !r->path[1]) return wt__parser_fail(p, NULL, WT_EINVAL, "must be a JSON pointer such as /penetration/depth_m");
     char section[64];
     size_t len = strcspn(r->path + 1, "/");
     snprintf(section, sizeof section, "%.*s", (int)(len < 63 ? len : 63), r->path + 1);
     size_t i;
     json_t *o;
     json_array_foreach(outputs, i, o) if (json_is_string(o) && !strcmp(json_string_value(o), section)) return WT_OK;
-    return wt_parser_fail(p, NULL, WT_EINVAL, "the result has no '%s' section: the base case's outputs do not include it", section);
+    return wt__parser_fail(p, NULL, WT_EINVAL, "the result has no '%s' section: the base case's outputs do not include it", section);
 }
 
 static wt_status parse_responses(wt_parser *p, json_t *doc, const wt_case *base, wt_study *st)
 {
     json_t *arr;
-    wt_status s = wt_parse_array(p, doc, "responses", WT_P_REQUIRED, 1, WT_STUDY_MAX_RESPONSES, &arr);
+    wt_status s = wt__parse_array(p, doc, "responses", WT_P_REQUIRED, 1, WT_STUDY_MAX_RESPONSES, &arr);
     if (s != WT_OK) return s;
     const json_t *outputs = json_object_get(wt_case_resolved(base), "outputs");
-    wt_parser_push(p, "responses");
+    wt__parser_push(p, "responses");
     for (size_t k = 0; s == WT_OK && k < json_array_size(arr); k++) {
-        wt_parser_push_index(p, k);
+        wt__parser_push_index(p, k);
         s = parse_response(p, json_array_get(arr, k), outputs, &st->responses[k]);
-        wt_parser_pop(p);
+        wt__parser_pop(p);
         st->n_responses = k + 1;
     }
-    wt_parser_pop(p);
+    wt__parser_pop(p);
     return s;
 }
 
 static wt_status parse_base(wt_parser *p, json_t *doc, wt_study *st, wt_case **base)
 {
     json_t *b;
-    wt_status s = wt_parse_object(p, doc, "base", WT_P_REQUIRED, &b);
+    wt_status s = wt__parse_object(p, doc, "base", WT_P_REQUIRED, &b);
     if (s != WT_OK) return s;
     st->base = b;
     wt_error cerr;
@@ -291,9 +291,9 @@ static wt_status parse_study(wt_parser *p, json_t *doc, wt_study *st)
 {
     static const char *const keys[] = {"base", "variables", "design", "responses", "analyses", "keep_results", NULL};
     wt_case *base = NULL;
-    wt_status s = json_is_object(doc) ? wt_parse_check_keys(p, doc, keys) : wt_parser_fail(p, NULL, WT_EINVAL, "a study must be an object");
+    wt_status s = json_is_object(doc) ? wt__parse_check_keys(p, doc, keys) : wt__parser_fail(p, NULL, WT_EINVAL, "a study must be an object");
     if (s == WT_OK) s = parse_base(p, doc, st, &base);
-    if (s == WT_OK) s = wt_parse_bool(p, doc, "keep_results", 0, &st->keep_results, NULL);
+    if (s == WT_OK) s = wt__parse_bool(p, doc, "keep_results", 0, &st->keep_results, NULL);
     if (s == WT_OK) s = parse_variables(p, doc, st);
     if (s == WT_OK) s = parse_design(p, doc, st);
     if (s == WT_OK) s = parse_responses(p, doc, base, st);
@@ -309,7 +309,7 @@ wt_status wt_study_from_json(json_t *doc, wt_study **out, wt_error *err)
     if (!st) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
     st->doc = json_incref(doc);
     wt_parser p;
-    wt_parser_init(&p, err);
+    wt__parser_init(&p, err);
     wt_status s = parse_study(&p, doc, st);
     if (s != WT_OK) {
         wt_study_free(st);

@@ -23,35 +23,35 @@ static const char *const dist_names[] = {"uniform", "normal", "truncated_normal"
 static wt_status parse_discrete(wt_parser *p, json_t *d, wt_dist *dist, wt_dim *dim)
 {
     json_t *vals, *w;
-    wt_status s = wt_parse_array(p, d, "values", WT_P_REQUIRED, 1, 100000, &vals);
-    if (s == WT_OK) s = wt_parse_array(p, d, "weights", 0, json_array_size(vals), json_array_size(vals), &w);
+    wt_status s = wt__parse_array(p, d, "values", WT_P_REQUIRED, 1, 100000, &vals);
+    if (s == WT_OK) s = wt__parse_array(p, d, "weights", 0, json_array_size(vals), json_array_size(vals), &w);
     if (s != WT_OK) return s;
     size_t n = json_array_size(vals);
     dist->values = malloc(n * sizeof *dist->values);
     dist->cum = malloc(n * sizeof *dist->cum);
-    if (!dist->values || !dist->cum) return wt_parser_fail(p, NULL, WT_ENOMEM, "out of memory");
+    if (!dist->values || !dist->cum) return wt__parser_fail(p, NULL, WT_ENOMEM, "out of memory");
     dist->n_values = n;
     double total = 0;
     for (size_t i = 0; s == WT_OK && i < n; i++) {
-        wt_parser_push(p, "values");
-        wt_parser_push_index(p, i);
+        wt__parser_push(p, "values");
+        wt__parser_push_index(p, i);
         s = wt__study_parse_any_quantity(p, json_array_get(vals, i), dim, &dist->values[i]);
-        wt_parser_pop(p);
-        wt_parser_pop(p);
+        wt__parser_pop(p);
+        wt__parser_pop(p);
         double wi = 1;
         if (s == WT_OK && w) {
             json_t *wv = json_array_get(w, i);
             wi = json_is_number(wv) ? json_number_value(wv) : -1;
             if (!(wi >= 0) || !isfinite(wi)) {
-                wt_parser_push(p, "weights");
-                s = wt_parser_fail(p, NULL, WT_ERANGE, "element %zu must be a number >= 0", i);
-                wt_parser_pop(p);
+                wt__parser_push(p, "weights");
+                s = wt__parser_fail(p, NULL, WT_ERANGE, "element %zu must be a number >= 0", i);
+                wt__parser_pop(p);
             }
         }
         total += wi;
         dist->cum[i] = total;
     }
-    if (s == WT_OK && !(total > 0)) s = wt_parser_fail(p, "weights", WT_ERANGE, "must not all be zero");
+    if (s == WT_OK && !(total > 0)) s = wt__parser_fail(p, "weights", WT_ERANGE, "must not all be zero");
     for (size_t i = 0; s == WT_OK && i < n; i++) dist->cum[i] /= total;
     return s;
 }
@@ -62,44 +62,44 @@ static wt_status parse_params(wt_parser *p, json_t *d, wt_dist *dist, wt_dim *di
     wt_status s = WT_OK;
     switch (dist->kind) {
     case WT_DIST_UNIFORM:
-        if ((s = wt_parse_check_keys(p, d, (const char *const[]){"kind", "low", "high", NULL})) == WT_OK &&
+        if ((s = wt__parse_check_keys(p, d, (const char *const[]){"kind", "low", "high", NULL})) == WT_OK &&
             (s = wt__study_quantity_member(p, d, "low", dim, 1, 0, &dist->a)) == WT_OK && (s = wt__study_quantity_member(p, d, "high", dim, 1, 0, &dist->b)) == WT_OK &&
             !(dist->b > dist->a))
-            s = wt_parser_fail(p, "high", WT_ERANGE, "must be above low");
+            s = wt__parser_fail(p, "high", WT_ERANGE, "must be above low");
         return s;
     case WT_DIST_NORMAL:
     case WT_DIST_LOGNORMAL:
-        if ((s = wt_parse_check_keys(p, d, (const char *const[]){"kind", "mean", "sd", NULL})) == WT_OK &&
+        if ((s = wt__parse_check_keys(p, d, (const char *const[]){"kind", "mean", "sd", NULL})) == WT_OK &&
             (s = wt__study_quantity_member(p, d, "mean", dim, 1, 0, &dist->a)) == WT_OK && (s = wt__study_quantity_member(p, d, "sd", dim, 1, 0, &dist->b)) == WT_OK &&
             !(dist->b > 0))
-            s = wt_parser_fail(p, "sd", WT_ERANGE, "must be > 0");
+            s = wt__parser_fail(p, "sd", WT_ERANGE, "must be > 0");
         if (s == WT_OK && dist->kind == WT_DIST_LOGNORMAL) {
-            if (!(dist->a > 0)) return wt_parser_fail(p, "mean", WT_ERANGE, "must be > 0 for a lognormal distribution");
+            if (!(dist->a > 0)) return wt__parser_fail(p, "mean", WT_ERANGE, "must be > 0 for a lognormal distribution");
             double s2 = log1p(dist->b * dist->b / (dist->a * dist->a)); /* mean and sd -> mu, sigma of the log */
             dist->b = sqrt(s2);
             dist->a = log(dist->a) - 0.5 * s2;
         }
         return s;
     case WT_DIST_TRUNCNORMAL:
-        if ((s = wt_parse_check_keys(p, d, (const char *const[]){"kind", "mean", "sd", "low", "high", NULL})) == WT_OK &&
+        if ((s = wt__parse_check_keys(p, d, (const char *const[]){"kind", "mean", "sd", "low", "high", NULL})) == WT_OK &&
             (s = wt__study_quantity_member(p, d, "mean", dim, 1, 0, &dist->a)) == WT_OK && (s = wt__study_quantity_member(p, d, "sd", dim, 1, 0, &dist->b)) == WT_OK &&
             (s = wt__study_quantity_member(p, d, "low", dim, 0, -INFINITY, &dist->c)) == WT_OK &&
             (s = wt__study_quantity_member(p, d, "high", dim, 0, INFINITY, &dist->d)) == WT_OK) {
-            if (!(dist->b > 0)) return wt_parser_fail(p, "sd", WT_ERANGE, "must be > 0");
-            if (!(dist->d > dist->c)) return wt_parser_fail(p, "high", WT_ERANGE, "must be above low");
-            if (!isfinite(dist->c) && !isfinite(dist->d)) return wt_parser_fail(p, "low", WT_EINVAL, "give low, high or both (else use normal)");
+            if (!(dist->b > 0)) return wt__parser_fail(p, "sd", WT_ERANGE, "must be > 0");
+            if (!(dist->d > dist->c)) return wt__parser_fail(p, "high", WT_ERANGE, "must be above low");
+            if (!isfinite(dist->c) && !isfinite(dist->d)) return wt__parser_fail(p, "low", WT_EINVAL, "give low, high or both (else use normal)");
         }
         return s;
     case WT_DIST_TRIANGULAR:
-        if ((s = wt_parse_check_keys(p, d, (const char *const[]){"kind", "low", "mode", "high", NULL})) == WT_OK &&
+        if ((s = wt__parse_check_keys(p, d, (const char *const[]){"kind", "low", "mode", "high", NULL})) == WT_OK &&
             (s = wt__study_quantity_member(p, d, "low", dim, 1, 0, &dist->a)) == WT_OK && (s = wt__study_quantity_member(p, d, "mode", dim, 1, 0, &dist->b)) == WT_OK &&
             (s = wt__study_quantity_member(p, d, "high", dim, 1, 0, &dist->c)) == WT_OK) {
-            if (!(dist->c > dist->a)) return wt_parser_fail(p, "high", WT_ERANGE, "must be above low");
-            if (!(dist->b >= dist->a && dist->b <= dist->c)) return wt_parser_fail(p, "mode", WT_ERANGE, "must lie between low and high");
+            if (!(dist->c > dist->a)) return wt__parser_fail(p, "high", WT_ERANGE, "must be above low");
+            if (!(dist->b >= dist->a && dist->b <= dist->c)) return wt__parser_fail(p, "mode", WT_ERANGE, "must lie between low and high");
         }
         return s;
     case WT_DIST_DISCRETE:
-        if ((s = wt_parse_check_keys(p, d, (const char *const[]){"kind", "values", "weights", NULL})) == WT_OK) s = parse_discrete(p, d, dist, dim);
+        if ((s = wt__parse_check_keys(p, d, (const char *const[]){"kind", "values", "weights", NULL})) == WT_OK) s = parse_discrete(p, d, dist, dim);
         return s;
     }
     return s;
@@ -108,14 +108,14 @@ static wt_status parse_params(wt_parser *p, json_t *d, wt_dist *dist, wt_dim *di
 wt_status wt__study_parse_distribution(wt_parser *p, json_t *v, wt_dist *dist, wt_dim *dim)
 {
     json_t *d;
-    wt_status s = wt_parse_object(p, v, "distribution", WT_P_REQUIRED, &d);
+    wt_status s = wt__parse_object(p, v, "distribution", WT_P_REQUIRED, &d);
     if (s != WT_OK) return s;
-    wt_parser_push(p, "distribution");
+    wt__parser_push(p, "distribution");
     int kind = 0;
-    s = wt_parse_enum(p, d, "kind", dist_names, -1, &kind, NULL);
+    s = wt__parse_enum(p, d, "kind", dist_names, -1, &kind, NULL);
     dist->kind = (wt_dist_kind)kind;
     if (s == WT_OK) s = parse_params(p, d, dist, dim);
-    wt_parser_pop(p);
+    wt__parser_pop(p);
     return s;
 }
 
@@ -150,12 +150,12 @@ wt_status wt__study_parse_calibration_var(wt_parser *p, json_t *v, wt_study *st,
     static const char *const rkeys[] = {"uncertainty", NULL};
     static const char *const kinds[] = {"calibration", NULL};
     json_t *r, *unused;
-    wt_status s = wt_parse_check_keys(p, v, keys);
-    if (s == WT_OK) s = wt_parse_enter(p, v, "retardation", WT_P_REQUIRED, rkeys, NULL, &r, &unused);
+    wt_status s = wt__parse_check_keys(p, v, keys);
+    if (s == WT_OK) s = wt__parse_enter(p, v, "retardation", WT_P_REQUIRED, rkeys, NULL, &r, &unused);
     if (s != WT_OK) return s;
     int kind;
-    s = wt_parse_enum(p, r, "uncertainty", kinds, -1, &kind, NULL);
-    wt_parser_pop(p);
+    s = wt__parse_enum(p, r, "uncertainty", kinds, -1, &kind, NULL);
+    wt__parser_pop(p);
     if (s != WT_OK) return s;
     var->kind = WT_VAR_CALIBRATION;
     var->n_dims = 3;
@@ -163,15 +163,15 @@ wt_status wt__study_parse_calibration_var(wt_parser *p, json_t *v, wt_study *st,
     wt_case *c = NULL;
     wt_error cerr;
     wt_error_clear(&cerr);
-    if (wt_case_from_json(st->base, &c, &cerr) != WT_OK) return wt_parser_fail(p, "retardation", cerr.status, "%s", cerr.message);
+    if (wt_case_from_json(st->base, &c, &cerr) != WT_OK) return wt__parser_fail(p, "retardation", cerr.status, "%s", cerr.message);
     if (!c->retard.calibrate) {
         wt_case_free(c);
-        return wt_parser_fail(p, "retardation", WT_EINVAL,
+        return wt__parser_fail(p, "retardation", WT_EINVAL,
                               "the base case has no calibration points (/retardation/calibration) whose fit's covariance to draw from");
     }
     wt_calib_result cr;
-    s = wt_calib_fit(c->retard.cal_v, c->retard.cal_depth, NULL, c->retard.n_cal, &cr, NULL, &cerr);
-    if (s != WT_OK) s = wt_parser_fail(p, "retardation", s, "the calibration fit failed: %s", cerr.message);
+    s = wt__calib_fit(c->retard.cal_v, c->retard.cal_depth, NULL, c->retard.n_cal, &cr, NULL, &cerr);
+    if (s != WT_OK) s = wt__parser_fail(p, "retardation", s, "the calibration fit failed: %s", cerr.message);
     if (s == WT_OK) s = cov_factor(cr.cov, var->cal_chol);
     const wt_retard_ref *ref = &c->retard.ref;
     var->cal_mean[0] = cr.coef.alpha;
@@ -181,7 +181,7 @@ wt_status wt__study_parse_calibration_var(wt_parser *p, json_t *v, wt_study *st,
         var->cal_reference = json_pack("{s:f,s:f,s:f,s:f,s:f,s:s}", "alpha", cr.coef.alpha, "beta", cr.coef.beta, "gamma",
                                        cr.coef.gamma, "diameter", ref->diameter, "mass", ref->mass, "target", ref->target);
     wt_case_free(c);
-    if (s == WT_OK && !var->cal_reference) s = wt_parser_fail(p, NULL, WT_ENOMEM, "out of memory");
+    if (s == WT_OK && !var->cal_reference) s = wt__parser_fail(p, NULL, WT_ENOMEM, "out of memory");
     return s;
 }
 
@@ -234,7 +234,7 @@ static wt_status try_calibration(wt_parser *p, const wt_study *st, const wt_stud
     else snprintf(cerr.message, sizeof cerr.message, "%s", why);
     wt_case_free(c);
     json_decref(doc);
-    return s == WT_OK ? s : wt_parser_fail(p, "retardation", s, "the fitted coefficients make an invalid case: %s: %s", cerr.path, cerr.message);
+    return s == WT_OK ? s : wt__parser_fail(p, "retardation", s, "the fitted coefficients make an invalid case: %s: %s", cerr.path, cerr.message);
 }
 
 wt_status wt__study_try_variable(wt_parser *p, const wt_study *st, const wt_study_var *var, wt_dim dim)
@@ -248,13 +248,13 @@ wt_status wt__study_try_variable(wt_parser *p, const wt_study *st, const wt_stud
         char why[160] = "";
         wt_status s = try_value(st, var, x[i], dim, &cerr, why, sizeof why);
         if (s == WT_OK) continue;
-        if (why[0]) return wt_parser_fail(p, "path", WT_EINVAL, "names no case field: %s", why);
+        if (why[0]) return wt__parser_fail(p, "path", WT_EINVAL, "names no case field: %s", why);
         int exists = wt__json_pointer_get(st->base_resolved, var->path) != NULL;
         if (!exists && !strcmp(cerr.path, var->path))
-            return wt_parser_fail(p, "path", WT_EINVAL, "names no case field: %s", cerr.message);
+            return wt__parser_fail(p, "path", WT_EINVAL, "names no case field: %s", cerr.message);
         if (strncmp(cerr.path, var->path, strlen(var->path)))
-            return wt_parser_fail(p, "path", s, "with this variable the case is invalid at %s: %s", cerr.path, cerr.message);
-        return wt_parser_fail(p, field, WT_ERANGE, "the value %.6g %s is outside the field's range: %s", x[i],
+            return wt__parser_fail(p, "path", s, "with this variable the case is invalid at %s: %s", cerr.path, cerr.message);
+        return wt__parser_fail(p, field, WT_ERANGE, "the value %.6g %s is outside the field's range: %s", x[i],
                               dim == WT_DIM_COUNT ? "(SI)" : wt_dim_si_unit(dim), cerr.message);
     }
     return WT_OK;

@@ -154,8 +154,8 @@ static const wt_dim prop_dims[WT_MP_COUNT] = {WT_DIM_DENSITY, WT_DIM_PRESSURE, W
                                               WT_DIM_PRESSURE, WT_DIM_VISCOSITY, WT_DIM_PRESSURE, WT_DIM_NONE,
                                               WT_DIM_PRESSURE};
 
-const char *wt_material_prop_key(wt_material_prop p) { return p < WT_MP_COUNT ? prop_keys[p] : NULL; }
-wt_dim wt_material_prop_dim(wt_material_prop p) { return p < WT_MP_COUNT ? prop_dims[p] : WT_DIM_NONE; }
+const char *wt__material_prop_key(wt_material_prop p) { return p < WT_MP_COUNT ? prop_keys[p] : NULL; }
+wt_dim wt__material_prop_dim(wt_material_prop p) { return p < WT_MP_COUNT ? prop_dims[p] : WT_DIM_NONE; }
 size_t wt_material_count(void) { return N_LIB; }
 const char *const *wt_material_names(void) { return material_names; }
 const wt_material *wt_material_at(size_t i) { return i < N_LIB ? &library[i].m : NULL; }

@@ -15,9 +15,9 @@
 #include <wt/units.h>
 
 /* Case keys of the properties ("density", "E", "E_dynamic", ...), with their dimensions. */
-const char *wt_material_prop_key(wt_material_prop p);
-wt_dim wt_material_prop_dim(wt_material_prop p);
+const char *wt__material_prop_key(wt_material_prop p);
+wt_dim wt__material_prop_dim(wt_material_prop p);
 
-/* A material given in a case is read by solver/input/material_case.c (wt_material_parse). */
+/* A material given in a case is read by solver/input/material_case.c (wt__material_parse). */
 
 #endif

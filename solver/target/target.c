@@ -193,7 +193,7 @@ static int voxel_index(const wt_target *t, wt_vec3 p)
     return t->lut[t->data[c[0] + t->dim[0] * (c[1] + t->dim[1] * c[2])]];
 }
 
-int wt_target_material_index_at(const wt_target *t, wt_vec3 p)
+int wt__target_material_index_at(const wt_target *t, wt_vec3 p)
 {
     switch (t->kind) {
     case WT_TARGET_LEFT_VENTRICLE: return lv_index(t, p);
@@ -202,9 +202,9 @@ int wt_target_material_index_at(const wt_target *t, wt_vec3 p)
     }
 }
 
-const wt_material *wt_target_material_at(const wt_target *t, wt_vec3 p)
+const wt_material *wt__target_material_at(const wt_target *t, wt_vec3 p)
 {
-    int i = wt_target_material_index_at(t, p);
+    int i = wt__target_material_index_at(t, p);
     return i < 0 ? NULL : &t->regions[i].material;
 }
 
@@ -272,7 +272,7 @@ static double voxel_clearance(const wt_target *t, wt_vec3 p)
     return out > 0 ? out : c;
 }
 
-double wt_target_clearance(const wt_target *t, wt_vec3 p)
+double wt__target_clearance(const wt_target *t, wt_vec3 p)
 {
     switch (t->kind) {
     case WT_TARGET_LEFT_VENTRICLE: return lv_clearance(t, p);
@@ -341,12 +341,12 @@ static double analytic_next(const wt_target *t, wt_vec3 p, wt_vec3 d)
         }
     }
     /* region of the interval (0, s[0]) and then of each following interval */
-    int prev = wt_target_material_index_at(t, wt_v3_axpy(0.5 * s[0], d, p));
+    int prev = wt__target_material_index_at(t, wt_v3_axpy(0.5 * s[0], d, p));
     for (size_t i = 0; i < m; i++) {
         size_t j = i + 1;
         while (j < m && s[j] - s[i] <= S_EPS) j++;
         double mid = j < m ? 0.5 * (s[i] + s[j]) : s[i] + fmax(1.0, s[i]);
-        int cur = wt_target_material_index_at(t, wt_v3_axpy(mid, d, p));
+        int cur = wt__target_material_index_at(t, wt_v3_axpy(mid, d, p));
         if (cur != prev) return s[i];
         i = j - 1;
     }
@@ -402,7 +402,7 @@ static double voxel_next(const wt_target *t, wt_vec3 p, wt_vec3 d)
     }
     /* breakpoints: s_in (when ahead), each plane crossing, s_out; region of each interval at its midpoint */
     double b0 = 0, b1 = s_in > S_EPS ? s_in : fmin(fmin(tnext[0], tnext[1]), fmin(tnext[2], s_out));
-    int prev = wt_target_material_index_at(t, wt_v3_axpy(0.5 * (b0 + b1), d, p));
+    int prev = wt__target_material_index_at(t, wt_v3_axpy(0.5 * (b0 + b1), d, p));
     b0 = b1;
     size_t guard = t->dim[0] + t->dim[1] + t->dim[2] + 8;
     while (b0 < s_out && guard--) {
@@ -410,7 +410,7 @@ static double voxel_next(const wt_target *t, wt_vec3 p, wt_vec3 d)
             while (tnext[k] <= b0 + S_EPS) tnext[k] += tstep[k];
         b1 = fmin(fmin(tnext[0], tnext[1]), fmin(tnext[2], s_out));
         if (b1 - b0 > S_EPS) {
-            int cur = wt_target_material_index_at(t, wt_v3_axpy(0.5 * (b0 + b1), d, p));
+            int cur = wt__target_material_index_at(t, wt_v3_axpy(0.5 * (b0 + b1), d, p));
             if (cur != prev) return b0;
         }
         b0 = b1;
@@ -418,12 +418,12 @@ static double voxel_next(const wt_target *t, wt_vec3 p, wt_vec3 d)
     return prev != -1 ? s_out : INFINITY; /* past the grid: air */
 }
 
-double wt_target_next_interface(const wt_target *t, wt_vec3 p, wt_vec3 d)
+double wt__target_next_interface(const wt_target *t, wt_vec3 p, wt_vec3 d)
 {
     return t->kind == WT_TARGET_VOXELS ? voxel_next(t, p, d) : analytic_next(t, p, d);
 }
 
-wt_status wt_target_segments(const wt_target *t, wt_vec3 p, wt_vec3 d, double s_max, wt_target_segment *seg,
+wt_status wt__target_segments(const wt_target *t, wt_vec3 p, wt_vec3 d, double s_max, wt_target_segment *seg,
                              size_t cap, size_t *n)
 {
     *n = 0;
@@ -431,10 +431,10 @@ wt_status wt_target_segments(const wt_target *t, wt_vec3 p, wt_vec3 d, double s_
     double s = 0;
     while (s < s_max) {
         wt_vec3 q = wt_v3_axpy(s, d, p);
-        double ds = wt_target_next_interface(t, q, d);
+        double ds = wt__target_next_interface(t, q, d);
         double e = fmin(s + ds, s_max);
         double mid = isfinite(e) ? 0.5 * (s + e) : s + fmax(1.0, s);
-        int idx = wt_target_material_index_at(t, wt_v3_axpy(mid, d, p));
+        int idx = wt__target_material_index_at(t, wt_v3_axpy(mid, d, p));
         if (*n == cap) return WT_ETOOBIG;
         seg[(*n)++] = (wt_target_segment){s, e, idx};
         s = e;
@@ -442,7 +442,7 @@ wt_status wt_target_segments(const wt_target *t, wt_vec3 p, wt_vec3 d, double s_
     return WT_OK;
 }
 
-double wt_target_entry_distance(const wt_target *t, wt_vec3 p, wt_vec3 d)
+double wt__target_entry_distance(const wt_target *t, wt_vec3 p, wt_vec3 d)
 {
     double a = -INFINITY, b = INFINITY;
     if (t->kind == WT_TARGET_LAYERS) { /* the convex hull: x >= 0 and face[0] <= n.p <= face[n] */
@@ -481,22 +481,22 @@ double wt_target_entry_distance(const wt_target *t, wt_vec3 p, wt_vec3 d)
     }
     /* voxels: walk from the grid's entry to the first cell of material */
     wt_vec3 lo, hi;
-    wt_target_bounds(t, &lo, &hi);
+    wt__target_bounds(t, &lo, &hi);
     if (!box_clip(lo, hi, p, d, &a, &b)) return NAN;
     double s = a;
     while (s < b) {
         wt_vec3 q = wt_v3_axpy(s, d, p);
-        double ds = wt_target_next_interface(t, q, d);
+        double ds = wt__target_next_interface(t, q, d);
         if (!isfinite(ds)) return NAN;
         double e = s + ds;
-        int idx = wt_target_material_index_at(t, wt_v3_axpy(0.5 * (s + fmin(e, b)), d, p));
+        int idx = wt__target_material_index_at(t, wt_v3_axpy(0.5 * (s + fmin(e, b)), d, p));
         if (idx >= 0) return s;
         s = e;
     }
     return NAN;
 }
 
-void wt_target_bounds(const wt_target *t, wt_vec3 *lo, wt_vec3 *hi)
+void wt__target_bounds(const wt_target *t, wt_vec3 *lo, wt_vec3 *hi)
 {
     if (t->kind == WT_TARGET_LEFT_VENTRICLE) {
         double a = t->a[2];
@@ -655,7 +655,7 @@ static wt_status build_voxels(wt_target *t, const wt_voxel_spec *v, wt_error *er
     return WT_OK;
 }
 
-wt_status wt_target_create(const wt_target_spec *spec, wt_target **out, wt_error *err)
+wt_status wt__target_create(const wt_target_spec *spec, wt_target **out, wt_error *err)
 {
     *out = NULL;
     wt_target *t = calloc(1, sizeof *t);
@@ -669,14 +669,14 @@ wt_status wt_target_create(const wt_target_spec *spec, wt_target **out, wt_error
     default: s = wt_error_set(err, WT_EINVAL, "/target", "unknown target kind %d", (int)spec->kind);
     }
     if (s != WT_OK) {
-        wt_target_free(t);
+        wt__target_free(t);
         return s;
     }
     *out = t;
     return WT_OK;
 }
 
-void wt_target_free(wt_target *t)
+void wt__target_free(wt_target *t)
 {
     if (!t) return;
     free(t->regions);
@@ -684,21 +684,21 @@ void wt_target_free(wt_target *t)
     free(t);
 }
 
-wt_target_kind wt_target_get_kind(const wt_target *t) { return t->kind; }
+wt_target_kind wt__target_get_kind(const wt_target *t) { return t->kind; }
 
-size_t wt_target_material_count(const wt_target *t) { return t->n_regions; }
+size_t wt__target_material_count(const wt_target *t) { return t->n_regions; }
 
-const wt_material *wt_target_material(const wt_target *t, size_t i)
+const wt_material *wt__target_material(const wt_target *t, size_t i)
 {
     return i < t->n_regions ? &t->regions[i].material : NULL;
 }
 
-const char *wt_target_region_name(const wt_target *t, size_t i) { return i < t->n_regions ? t->regions[i].name : NULL; }
+const char *wt__target_region_name(const wt_target *t, size_t i) { return i < t->n_regions ? t->regions[i].name : NULL; }
 
-double wt_target_region_volume(const wt_target *t, size_t i) { return i < t->n_regions ? t->regions[i].volume : NAN; }
+double wt__target_region_volume(const wt_target *t, size_t i) { return i < t->n_regions ? t->regions[i].volume : NAN; }
 
-int wt_target_ball_material(const wt_target *t, wt_vec3 c, double r)
+int wt__target_ball_material(const wt_target *t, wt_vec3 c, double r)
 {
     if (!(r >= 0) || !isfinite(c.x) || !isfinite(c.y) || !isfinite(c.z)) return -2;
-    return wt_target_clearance(t, c) > r ? wt_target_material_index_at(t, c) : -2;
+    return wt__target_clearance(t, c) > r ? wt__target_material_index_at(t, c) : -2;
 }

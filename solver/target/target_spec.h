@@ -33,7 +33,7 @@ typedef enum wt_target_kind { WT_TARGET_LAYERS, WT_TARGET_LEFT_VENTRICLE, WT_TAR
 
 typedef enum wt_inclusion_shape { WT_INCLUSION_SPHERE, WT_INCLUSION_CYLINDER, WT_INCLUSION_ELLIPSOID } wt_inclusion_shape;
 /* "sphere", "cylinder", "ellipsoid" (NULL-terminated, indexable by wt_inclusion_shape). */
-extern const char *const wt_inclusion_shape_names[];
+extern const char *const wt__inclusion_shape_names[];
 
 /* A convex inclusion. axes[k] are its orthonormal local axes in target components (rows).
  * semi[k] are the half-extents along them: sphere r, r, r; ellipsoid a, b, c; cylinder
@@ -90,10 +90,10 @@ typedef struct wt_target_spec {
 } wt_target_spec;
 
 /* The default target: semi-infinite 20% gelatin from x = 0. */
-void wt_target_spec_default(wt_target_spec *t);
+void wt__target_spec_default(wt_target_spec *t);
 /* Frees what the spec owns (the voxel grid) and leaves it empty; t may be NULL. */
-void wt_target_spec_clear(wt_target_spec *t);
+void wt__target_spec_clear(wt_target_spec *t);
 /* Deep copy of src into dst (dst is overwritten, not cleared). WT_ENOMEM. */
-wt_status wt_target_spec_copy(wt_target_spec *dst, const wt_target_spec *src);
+wt_status wt__target_spec_copy(wt_target_spec *dst, const wt_target_spec *src);
 
 #endif

@@ -37,17 +37,17 @@
 
 /* ---- the case section's types ------------------------------------------------------------- */
 
-const char *const wt_lateral_method_names[] = {"auto", "geometric", "fraction", NULL};
-const char *const wt_envelope_mode_names[] = {"surface", "key_points", NULL};
+const char *const wt__lateral_method_names[] = {"auto", "geometric", "fraction", NULL};
+const char *const wt__envelope_mode_names[] = {"surface", "key_points", NULL};
 
-void wt_cavity_spec_free(wt_cavity_spec *s)
+void wt__cavity_spec_free(wt_cavity_spec *s)
 {
     if (!s) return;
-    wt_strain_spec_free(s->strain);
+    wt__strain_spec_free(s->strain);
     free(s);
 }
 
-void wt_tract_free(wt_tract *t)
+void wt__tract_free(wt_tract *t)
 {
     if (!t) return;
     for (size_t k = 0; k < t->n; k++) {
@@ -142,7 +142,7 @@ static wt_status centreline(const wt_traj *tr, const wt_target *tg, double reach
     int inside_seen = 0, clipped = 0;
     for (size_t j = j0; j < tr->n; j++) {
         const wt_traj_sample *b = &tr->s[j];
-        int in = wt_target_material_index_at(tg, b->x) >= 0;
+        int in = wt__target_material_index_at(tg, b->x) >= 0;
         if (in) inside_seen = 1;
         if (!in && inside_seen && pl->n > 0) { /* left the target: clip at the surface */
             wt_vec3 a = pl->p[pl->n - 1];
@@ -150,7 +150,7 @@ static wt_status centreline(const wt_traj *tr, const wt_target *tg, double reach
             double lo = 0, hi = 1;
             for (int it = 0; it < 60; it++) {
                 double mid = 0.5 * (lo + hi);
-                if (wt_target_material_index_at(tg, wt_v3_add(a, wt_v3_scale(wt_v3_sub(b->x, a), mid))) >= 0) lo = mid;
+                if (wt__target_material_index_at(tg, wt_v3_add(a, wt_v3_scale(wt_v3_sub(b->x, a), mid))) >= 0) lo = mid;
                 else hi = mid;
             }
             poly_push(pl, cap, wt_v3_add(a, wt_v3_scale(wt_v3_sub(b->x, a), lo)), ta + lo * (b->t - ta));
@@ -161,7 +161,7 @@ static wt_status centreline(const wt_traj *tr, const wt_target *tg, double reach
     }
     if (!clipped && *perforated && pl->n >= 2) { /* the record ends inside, the body on its way out */
         wt_vec3 last = pl->p[pl->n - 1], dir = wt_v3_unit(wt_v3_sub(last, pl->p[pl->n - 2]));
-        double s_out = wt_target_next_interface(tg, last, dir);
+        double s_out = wt__target_next_interface(tg, last, dir);
         if (isfinite(s_out)) {
             poly_push(pl, cap, wt_v3_axpy(s_out, dir, last), pl->t[pl->n - 1]);
             clipped = 1;
@@ -316,19 +316,19 @@ static void body_points_free(body_points *bp)
     free(bp->q);
     free(bp->nrm);
     free(bp->area);
-    wt_body_free(bp->body);
+    wt__body_free(bp->body);
 }
 
 static wt_status body_points_make(const wt_body_spec *bs, long surface_points, body_points *bp, wt_error *err)
 {
     wt_body_spec bsp = *bs;
     bsp.surface_elements = surface_points;
-    wt_status s = wt_body_create(&bsp, &bp->body, err);
+    wt_status s = wt__body_create(&bsp, &bp->body, err);
     if (s != WT_OK) return s;
     const wt_surface_element *els;
-    size_t ne = wt_body_elements(bp->body, &els);
+    size_t ne = wt__body_elements(bp->body, &els);
     const wt_vec3 *keys;
-    size_t nk = wt_body_key_points(bp->body, &keys);
+    size_t nk = wt__body_key_points(bp->body, &keys);
     bp->q = malloc((ne + nk + 1) * sizeof *bp->q);
     bp->nrm = malloc((ne + 1) * sizeof *bp->nrm);
     bp->area = malloc((ne + 1) * sizeof *bp->area);
@@ -341,7 +341,7 @@ static wt_status body_points_make(const wt_body_spec *bs, long surface_points, b
     for (size_t i = 0; i < nk; i++) bp->q[ne + i] = keys[i];
     bp->ne = ne;
     bp->nk = nk;
-    bp->com = wt_body_center_of_mass(bp->body);
+    bp->com = wt__body_center_of_mass(bp->body);
     return WT_OK;
 }
 
@@ -388,7 +388,7 @@ static wt_status stations_frames(wt_tract *T, const polyline *pl, const wt_targe
         S->lower = INFINITY;
         acc[k].t_last = -INFINITY;
         wt_vec3 probe = wt_v3_axpy(k + 1 < n ? 1e-9 * ds : -1e-9 * ds, S->T, S->c);
-        S->material = wt_target_material_index_at(tg, probe);
+        S->material = wt__target_material_index_at(tg, probe);
     }
     return WT_OK;
 }
@@ -466,7 +466,7 @@ static void station_passages(const wt_cavity_spec *spec, const wt_traj *tr, wt_t
 static void lattice_params(const wt_cavity_spec *spec, const wt_material *m, const wt_tract_station *S,
                            wt_lattice_params *lp)
 {
-    wt_lattice_params_default(lp);
+    wt__lattice_params_default(lp);
     lp->density = isfinite(spec->density) ? spec->density : m->prop[WT_MP_DENSITY];
     lp->modulus = isfinite(spec->modulus) ? spec->modulus : m->prop[WT_MP_E];
     lp->poisson = isfinite(spec->poisson) ? spec->poisson : m->prop[WT_MP_POISSON];
@@ -498,7 +498,7 @@ static wt_status station_lattice(const wt_cavity_spec *spec, const wt_material *
     wt_lattice_params lp;
     lattice_params(spec, m, S, &lp);
     wt_lattice_result lr;
-    wt_status s = wt_lattice_run(&lp, &lr, pg, err);
+    wt_status s = wt__lattice_run(&lp, &lr, pg, err);
     if (s != WT_OK) return s;
     S->lattice = 1;
     S->E = lp.modulus;
@@ -525,7 +525,7 @@ static wt_status station_lattice(const wt_cavity_spec *spec, const wt_material *
         memcpy(S->hist + 1, lr.t, lr.n_out * sizeof *lr.t);
         memcpy(S->hist + 1 + lr.n_out, lr.r_wall, lr.n_out * sizeof *lr.r_wall);
     }
-    wt_lattice_result_clear(&lr);
+    wt__lattice_result_clear(&lr);
     return S->hist ? WT_OK : wt_error_set(err, WT_ENOMEM, "", "out of memory");
 }
 
@@ -543,7 +543,7 @@ static wt_status stations_lattice(const wt_cavity_spec *spec, const wt_target *t
         wt_progress_report(pg, 0.05 + 0.9 * (double)k / (double)n, "tract lattice");
         wt_status s = wt_progress_check(pg);
         if (s != WT_OK) return s;
-        const wt_material *m = S->material >= 0 ? wt_target_material(tg, (size_t)S->material) : NULL;
+        const wt_material *m = S->material >= 0 ? wt__target_material(tg, (size_t)S->material) : NULL;
         S->r_perm = S->r_tmax = S->r_damage = S->r_initial;
         S->R_ref = S->r_initial;
         S->r_outer = S->r_initial;
@@ -603,7 +603,7 @@ static wt_status resample_histories(wt_tract *T, long samples, double tau_end)
 }
 
 /* centre line -> stations and frames -> swept envelope -> passages -> lattices -> histories. */
-wt_status wt_cavity_run(const wt_cavity_spec *spec, const wt_traj *tr, const wt_body *body, const wt_target *tg,
+wt_status wt__cavity_run(const wt_cavity_spec *spec, const wt_traj *tr, const wt_body *body, const wt_target *tg,
                         wt_tract **out, wt_progress *pg)
 {
     *out = NULL;
@@ -615,7 +615,7 @@ wt_status wt_cavity_run(const wt_cavity_spec *spec, const wt_traj *tr, const wt_
     T->bins = (size_t)spec->angular_bins;
     T->envelope = spec->envelope;
     T->masses = spec->masses;
-    const wt_body_spec *bs = wt_body_get_spec(body);
+    const wt_body_spec *bs = wt__body_get_spec(body);
     T->lateral = spec->lateral != WT_LATERAL_AUTO ? spec->lateral
                  : bs->shape == WT_SHAPE_SPHERE   ? WT_LATERAL_FRACTION
                                                   : WT_LATERAL_GEOMETRIC;
@@ -652,6 +652,6 @@ fail:
     poly_free(&pl);
     free(acc);
     body_points_free(&bp);
-    wt_tract_free(T);
+    wt__tract_free(T);
     return s;
 }

@@ -27,8 +27,8 @@ typedef enum wt_lateral_method { WT_LATERAL_AUTO, WT_LATERAL_GEOMETRIC, WT_LATER
 typedef enum wt_envelope_mode { WT_ENVELOPE_SURFACE, WT_ENVELOPE_KEY_POINTS } wt_envelope_mode;
 /* Case and result names of the enums ("auto", "geometric", "fraction"; "surface", "key_points"),
  * NULL-terminated. */
-extern const char *const wt_lateral_method_names[];
-extern const char *const wt_envelope_mode_names[];
+extern const char *const wt__lateral_method_names[];
+extern const char *const wt__envelope_mode_names[];
 
 /* The "cavity" case section (defaults in schema/case.schema.json and solver/input/tract_case.c). */
 typedef struct wt_cavity_spec {
@@ -52,8 +52,8 @@ typedef struct wt_cavity_spec {
     struct wt_strain_spec *strain; /* "strain" subsection (solver/tract/strain.h), never NULL after parsing */
 } wt_cavity_spec;
 
-/* The section is read by solver/input/tract_case.c (wt_cavity_spec_parse). */
-void wt_cavity_spec_free(wt_cavity_spec *s);
+/* The section is read by solver/input/tract_case.c (wt__cavity_spec_parse). */
+void wt__cavity_spec_free(wt_cavity_spec *s);
 
 typedef struct wt_tract_station {
     double s;              /* arc length from the entry, m */
@@ -98,10 +98,10 @@ typedef struct wt_tract {
 } wt_tract;
 
 /* Builds the tract from a trajectory record tr (>= 2 samples), the body and the target.
- * *out is new (free with wt_tract_free). Errors: WT_EINVAL (trajectory too short or never in
+ * *out is new (free with wt__tract_free). Errors: WT_EINVAL (trajectory too short or never in
  * the target), WT_ENOMEM, lattice errors; cancellation through pg. */
-wt_status wt_cavity_run(const wt_cavity_spec *spec, const wt_traj *tr, const wt_body *body, const wt_target *tg,
+wt_status wt__cavity_run(const wt_cavity_spec *spec, const wt_traj *tr, const wt_body *body, const wt_target *tg,
                         wt_tract **out, wt_progress *pg);
-void wt_tract_free(wt_tract *t);
+void wt__tract_free(wt_tract *t);
 
 #endif

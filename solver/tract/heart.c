@@ -59,7 +59,7 @@ static const double dflt_p_mmhg[] = {8, 80, 112, 120, 115, 100, 6, 3, 5, 10, 8};
 #define DFLT_T_ES 0.30
 #define DFLT_T_RELAX 0.10
 
-void wt_heart_default_cycle(wt_heart_spec *h, double period)
+void wt__heart_default_cycle(wt_heart_spec *h, double period)
 {
     h->period = period;
     h->default_waveform = 1;
@@ -70,7 +70,7 @@ void wt_heart_default_cycle(wt_heart_spec *h, double period)
     }
 }
 
-void wt_heart_spec_free(wt_heart_spec *s) { free(s); }
+void wt__heart_spec_free(wt_heart_spec *s) { free(s); }
 
 static double periodic_interp(const double *t, const double *v, size_t n, double T, double x)
 {
@@ -89,12 +89,12 @@ static double periodic_interp(const double *t, const double *v, size_t n, double
     return v[lo] + f * (v[hi] - v[lo]);
 }
 
-double wt_heart_pressure(const wt_heart_spec *h, double t)
+double wt__heart_pressure(const wt_heart_spec *h, double t)
 {
     return periodic_interp(h->p_t, h->p_v, h->n_p, h->period, t);
 }
 
-double wt_heart_activation(const wt_heart_spec *h, double t)
+double wt__heart_activation(const wt_heart_spec *h, double t)
 {
     if (h->n_e) return periodic_interp(h->e_t, h->e_v, h->n_e, h->period, t);
     double x = fmod(t, h->period);
@@ -111,12 +111,12 @@ double wt_heart_activation(const wt_heart_spec *h, double t)
     return 0.0;
 }
 
-double wt_heart_frustum_resistance(double mu, double L, double a0, double a1)
+double wt__heart_frustum_resistance(double mu, double L, double a0, double a1)
 {
     return 8.0 * mu * L * (a0 * a0 + a0 * a1 + a1 * a1) / (3.0 * M_PI * a0 * a0 * a0 * a1 * a1 * a1);
 }
 
-double wt_heart_aperture2(const wt_heart_spec *h, double r_perm, double r_damage, double G, double xi, double p,
+double wt__heart_aperture2(const wt_heart_spec *h, double r_perm, double r_damage, double G, double xi, double p,
                           double p_lv, double p_pc, double e)
 {
     double pim = (1.0 - xi) * h->intramyocardial * p_lv + xi * p_pc;
@@ -135,7 +135,7 @@ typedef struct march_ctx {
 static double node_a2(const march_ctx *m, size_t k, double p)
 {
     double xi = (m->w->s[k] - m->w->s[0]) / m->L;
-    return wt_heart_aperture2(m->h, m->w->r_perm[k], m->w->r_damage[k], m->w->G, xi, p, m->p_lv, m->p_pc, m->e);
+    return wt__heart_aperture2(m->h, m->w->r_perm[k], m->w->r_damage[k], m->w->G, xi, p, m->p_lv, m->p_pc, m->e);
 }
 
 /* Pressure at the outer end for flow q (-INFINITY when the tract chokes); the apertures are
@@ -169,13 +169,13 @@ static double march(const march_ctx *m, double q, double *a)
     if (a) a[0] = ak;
     for (size_t k = 0; k + 1 < w->n; k++) {
         double L = w->s[k + 1] - w->s[k];
-        double Pn = P - q * wt_heart_frustum_resistance(w->mu, L, ak, ak), an = ak;
+        double Pn = P - q * wt__heart_frustum_resistance(w->mu, L, ak, ak), an = ak;
         int ok = 0;
         for (int it = 0; it < 500; it++) {
             double b2 = node_a2(m, k + 1, Pn);
             if (!(b2 > 0)) return -INFINITY;
             an = sqrt(b2);
-            double Pnew = P - q * wt_heart_frustum_resistance(w->mu, L, ak, an);
+            double Pnew = P - q * wt__heart_frustum_resistance(w->mu, L, ak, an);
             if (fabs(Pnew - Pn) <= 1e-12 * scale) {
                 Pn = Pnew;
                 ok = 1;
@@ -192,13 +192,13 @@ static double march(const march_ctx *m, double q, double *a)
     return P - kout * v * v; /* the jet's kinetic energy is lost in the pericardium */
 }
 
-void wt_heart_flow(const wt_heart_spec *h, const wt_heart_wall *w, double p_lv, double p_pc, double e, double *q,
+void wt__heart_flow(const wt_heart_spec *h, const wt_heart_wall *w, double p_lv, double p_pc, double e, double *q,
                    int *open, double *a_min, double *q_open)
 {
     march_ctx m = {h, w, p_lv, p_pc, e, w->s[w->n - 1] - w->s[0]};
     double Rr = 0;
     for (size_t k = 0; k + 1 < w->n; k++)
-        Rr += wt_heart_frustum_resistance(w->mu, w->s[k + 1] - w->s[k], w->r_perm[k], w->r_perm[k + 1]);
+        Rr += wt__heart_frustum_resistance(w->mu, w->s[k + 1] - w->s[k], w->r_perm[k], w->r_perm[k + 1]);
     double dp = p_lv - p_pc;
     /* rigid tract: dP = R Q + c Q^2 with the minor losses c = rho/2 (K_in / A_0^2 + K_out / A_N^2) */
     double A0 = M_PI * w->r_perm[0] * w->r_perm[0], AN = M_PI * w->r_perm[w->n - 1] * w->r_perm[w->n - 1];
@@ -221,7 +221,7 @@ void wt_heart_flow(const wt_heart_spec *h, const wt_heart_wall *w, double p_lv, 
     double R0 = 0;
     for (size_t k = 0; k + 1 < w->n; k++) {
         double a0 = sqrt(node_a2(&m, k, p_lv)), a1 = sqrt(node_a2(&m, k + 1, p_lv));
-        R0 += wt_heart_frustum_resistance(w->mu, w->s[k + 1] - w->s[k], a0, a1);
+        R0 += wt__heart_frustum_resistance(w->mu, w->s[k + 1] - w->s[k], a0, a1);
     }
     double lo = 0, hi = 2.0 * dp / R0;
     for (int it = 0; it < 200 && march(&m, hi, NULL) > p_pc; it++) {
@@ -250,7 +250,7 @@ void wt_heart_flow(const wt_heart_spec *h, const wt_heart_wall *w, double p_lv, 
 
 #define MAX_WALLS 16
 
-void wt_bleeding_free(wt_bleeding *b)
+void wt__bleeding_free(wt_bleeding *b)
 {
     if (!b) return;
     for (size_t w = 0; w < b->n_walls; w++) free(b->walls[w].s); /* one block per wall */
@@ -262,7 +262,7 @@ void wt_bleeding_free(wt_bleeding *b)
 
 static int mat_is(const wt_target *tg, int idx, const char *name)
 {
-    const wt_material *m = idx >= 0 ? wt_target_material(tg, (size_t)idx) : NULL;
+    const wt_material *m = idx >= 0 ? wt__target_material(tg, (size_t)idx) : NULL;
     return m && strcmp(m->name, name) == 0;
 }
 
@@ -275,7 +275,7 @@ static double interface_s(const wt_tract *t, const wt_target *tg, size_t ka, siz
     for (int it = 0; it < 60; it++) {
         double mid = 0.5 * (lo + hi);
         wt_vec3 x = wt_v3_add(A->c, wt_v3_scale(wt_v3_sub(B->c, A->c), mid));
-        if (wt_target_material_index_at(tg, x) == ma) lo = mid;
+        if (wt__target_material_index_at(tg, x) == ma) lo = mid;
         else hi = mid;
     }
     return A->s + 0.5 * (lo + hi) * (B->s - A->s);
@@ -310,7 +310,7 @@ static wt_status wall_nodes(const wt_heart_spec *h, const wt_tract *t, const wt_
         }
         W->s[i] = fabs(sv - s_cav);
         W->r_perm[i] = t->st[ks].r_perm;
-        double rds = wt_strain_damage_radius(t, ks, h->damage_strain, WT_STRAIN_INFINITE, 20.0);
+        double rds = wt__strain_damage_radius(t, ks, h->damage_strain, WT_STRAIN_INFINITE, 20.0);
         W->r_damage[i] = fmax(fmax(t->st[ks].r_damage, t->st[ks].r_perm), isfinite(rds) ? rds : 0.0);
     }
     if (W->s[m - 1] == W->s[m - 2] && m > 2) W->s[m - 1] += 1e-9; /* entry at s = 0: keep nodes distinct */
@@ -333,7 +333,7 @@ static wt_status find_walls(const wt_heart_spec *h, const wt_tract *t, const wt_
         size_t k0 = k;
         while (k < n && mat_is(tg, t->st[k].material, h->wall_material)) k++;
         size_t k1 = k - 1;
-        if (!isfinite(G_wall)) G_wall = wt_target_material(tg, (size_t)t->st[k0].material)->prop[WT_MP_SHEAR_MODULUS];
+        if (!isfinite(G_wall)) G_wall = wt__target_material(tg, (size_t)t->st[k0].material)->prop[WT_MP_SHEAR_MODULUS];
         int cav_right = k1 + 1 < n && mat_is(tg, t->st[k1 + 1].material, h->cavity_material);
         int cav_left = k0 > 0 && mat_is(tg, t->st[k0 - 1].material, h->cavity_material);
         int out_right = k1 + 1 < n && !cav_right, out_left = k0 > 0 && !cav_left;
@@ -361,7 +361,7 @@ static wt_status march_beats(const wt_heart_spec *h, wt_bleeding *b, wt_progress
             if (s != WT_OK) return s;
             wt_progress_report(pg, (double)i / (double)b->n, "bleeding");
         }
-        double tt = i * dt, plv = wt_heart_pressure(h, tt), e = wt_heart_activation(h, tt);
+        double tt = i * dt, plv = wt__heart_pressure(h, tt), e = wt__heart_activation(h, tt);
         double q = 0, qopen = 0, amin = INFINITY;
         int open = 0;
         for (size_t w = 0; w < b->n_walls; w++) {
@@ -370,7 +370,7 @@ static wt_status march_beats(const wt_heart_spec *h, wt_bleeding *b, wt_progress
                                 h->blood_density};
             double qw, qow, aw;
             int ow;
-            wt_heart_flow(h, &hw, plv, h->pericardial_pressure, e, &qw, &ow, &aw, &qow);
+            wt__heart_flow(h, &hw, plv, h->pericardial_pressure, e, &qw, &ow, &aw, &qow);
             q += qw;
             qopen += qow;
             open |= ow;
@@ -408,7 +408,7 @@ static void summarise(wt_bleeding *b, double dt)
     b->mean_flow = nt > 1 ? vol / ((nt - 1) * dt) : 0.0;
 }
 
-wt_status wt_heart_run(const wt_heart_spec *h, const wt_tract *t, const wt_target *tg, wt_bleeding **out,
+wt_status wt__heart_run(const wt_heart_spec *h, const wt_tract *t, const wt_target *tg, wt_bleeding **out,
                        wt_progress *pg)
 {
     *out = NULL;
@@ -420,7 +420,7 @@ wt_status wt_heart_run(const wt_heart_spec *h, const wt_tract *t, const wt_targe
         b->open = malloc(nt * sizeof *b->open);
     }
     if (!b || !b->walls || !b->t || !b->open) {
-        wt_bleeding_free(b);
+        wt__bleeding_free(b);
         return wt_error_set(wt_progress_error(pg), WT_ENOMEM, "", "out of memory");
     }
     b->n = nt;
@@ -445,7 +445,7 @@ wt_status wt_heart_run(const wt_heart_spec *h, const wt_tract *t, const wt_targe
     if (s != WT_OK) s = wt_error_set(wt_progress_error(pg), WT_ENOMEM, "", "out of memory");
     if (s == WT_OK) s = march_beats(h, b, pg);
     if (s != WT_OK) {
-        wt_bleeding_free(b);
+        wt__bleeding_free(b);
         return s;
     }
     summarise(b, h->period / (double)h->steps_per_beat);

@@ -51,15 +51,15 @@ typedef struct wt_heart_spec {
     char biogears_patient_file[64]; /* BioGears InitialParameters PatientFile ("StandardMale.xml") */
 } wt_heart_spec;
 
-/* The "heart" case section is read by solver/input/tract_case.c (wt_heart_spec_parse). */
-void wt_heart_spec_free(wt_heart_spec *s);
+/* The "heart" case section is read by solver/input/tract_case.c (wt__heart_spec_parse). */
+void wt__heart_spec_free(wt_heart_spec *s);
 /* Fills h's pressure samples with the built-in cycle (the Wiggers diagram below) scaled to
  * period (s), and marks the waveform as the default one. */
-void wt_heart_default_cycle(wt_heart_spec *h, double period);
+void wt__heart_default_cycle(wt_heart_spec *h, double period);
 
 /* Piecewise-linear LV pressure (Pa) and activation (0..1) at time t (periodic). */
-double wt_heart_pressure(const wt_heart_spec *h, double t);
-double wt_heart_activation(const wt_heart_spec *h, double t);
+double wt__heart_pressure(const wt_heart_spec *h, double t);
+double wt__heart_activation(const wt_heart_spec *h, double t);
 
 /* One tract through the wall, nodes ordered from the ventricular cavity outward. */
 typedef struct wt_heart_wall {
@@ -74,13 +74,13 @@ typedef struct wt_heart_wall {
 /* Bleed flow through one wall at one instant: LV pressure p_lv, pericardial p_pc, activation e.
  * *q (m3/s, >= 0), *open, the smallest aperture *a_min (m; <= 0 when closed), *q_open the rigid
  * always-open flow. */
-void wt_heart_flow(const wt_heart_spec *h, const wt_heart_wall *w, double p_lv, double p_pc, double e, double *q,
+void wt__heart_flow(const wt_heart_spec *h, const wt_heart_wall *w, double p_lv, double p_pc, double e, double *q,
                    int *open, double *a_min, double *q_open);
 /* Aperture squared (m2) at transmural depth fraction xi (0 at the cavity) for tract pressure p. */
-double wt_heart_aperture2(const wt_heart_spec *h, double r_perm, double r_damage, double G, double xi, double p,
+double wt__heart_aperture2(const wt_heart_spec *h, double r_perm, double r_damage, double G, double xi, double p,
                           double p_lv, double p_pc, double e);
 /* Poiseuille resistance (Pa s/m3) of a frustum of length L between radii a0, a1 (> 0). */
-double wt_heart_frustum_resistance(double mu, double L, double a0, double a1);
+double wt__heart_frustum_resistance(double mu, double L, double a0, double a1);
 
 /* One bleeding path through the wall: its nodes from the ventricular cavity outward. */
 typedef struct wt_bleed_wall {
@@ -123,9 +123,9 @@ typedef struct wt_bleeding {
 } wt_bleeding;
 
 /* Solves the bleed flow through the tract t in target tg over h's beats. *out is new (free
- * with wt_bleeding_free). Errors: WT_ENOMEM; cancellation through pg. */
-wt_status wt_heart_run(const wt_heart_spec *h, const struct wt_tract *t, const struct wt_target *tg,
+ * with wt__bleeding_free). Errors: WT_ENOMEM; cancellation through pg. */
+wt_status wt__heart_run(const wt_heart_spec *h, const struct wt_tract *t, const struct wt_target *tg,
                        wt_bleeding **out, wt_progress *pg);
-void wt_bleeding_free(wt_bleeding *b);
+void wt__bleeding_free(wt_bleeding *b);
 
 #endif

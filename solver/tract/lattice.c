@@ -42,7 +42,7 @@ typedef struct lat {
     long nrhs;
 } lat;
 
-void wt_lattice_params_default(wt_lattice_params *p)
+void wt__lattice_params_default(wt_lattice_params *p)
 {
     memset(p, 0, sizeof *p);
     p->density = p->modulus = p->failure_strain = p->r_wall = p->r_outer = NAN;
@@ -63,7 +63,7 @@ void wt_lattice_params_default(wt_lattice_params *p)
     p->layer = NAN;
 }
 
-void wt_lattice_result_clear(wt_lattice_result *res)
+void wt__lattice_result_clear(wt_lattice_result *res)
 {
     if (!res) return;
     free(res->t);
@@ -87,7 +87,7 @@ static double area_modulus(const wt_lattice_params *p)
     return p->modulus * p->poisson / ((1.0 + p->poisson) * (1.0 - 2.0 * p->poisson));
 }
 
-double wt_lattice_spring_stress(const wt_lattice_params *p, int branch, double em, double e)
+double wt__lattice_spring_stress(const wt_lattice_params *p, int branch, double em, double e)
 {
     double E = spring_modulus(p), ef = p->failure_strain, phi = p->residual_fraction;
     if (p->linear) return E * e;
@@ -139,7 +139,7 @@ static void spring_energy(const wt_lattice_params *p, int branch, double em, dou
     }
 }
 
-double wt_lattice_spring_work(const wt_lattice_params *p, int branch, double em, double e)
+double wt__lattice_spring_work(const wt_lattice_params *p, int branch, double em, double e)
 {
     double D, U;
     spring_energy(p, branch, em, e, &D, &U);
@@ -188,7 +188,7 @@ static void area_strain(const lat *L, int j, const double *y, double *W, double 
     *W1 = 0.5 * lam * (1.0 - 1.0 / (J * J));
 }
 
-/* Stress of a radial or hoop spring (the law of wt_lattice_spring_stress with the constants
+/* Stress of a radial or hoop spring (the law of wt__lattice_spring_stress with the constants
  * precomputed: the right-hand side's inner loop). */
 static inline double stress_fast(const lat *L, const spring *s, double e)
 {
@@ -859,7 +859,7 @@ static void finish(const run *R, double t, double window, wt_lattice_result *res
         }
 }
 
-wt_status wt_lattice_run(const wt_lattice_params *p, wt_lattice_result *res, wt_progress *pg, wt_error *err)
+wt_status wt__lattice_run(const wt_lattice_params *p, wt_lattice_result *res, wt_progress *pg, wt_error *err)
 {
     memset(res, 0, sizeof *res);
     wt_status st = check_params(p, err);
@@ -887,7 +887,7 @@ wt_status wt_lattice_run(const wt_lattice_params *p, wt_lattice_result *res, wt_
 nomem:
     st = wt_error_set(err, WT_ENOMEM, "", "out of memory");
 done:
-    if (st != WT_OK) wt_lattice_result_clear(res);
+    if (st != WT_OK) wt__lattice_result_clear(res);
     run_free(&R);
     return st;
 }

@@ -106,19 +106,19 @@ typedef struct wt_lattice_result {
 
 /* Defaults: 40 masses, rtol 1e-10, atol_r from rtol, decay 1e-6, absorbing on, linear off,
  * nu = phi = eta = v_wall = 0. The material and geometry fields are set to NaN. */
-void wt_lattice_params_default(wt_lattice_params *p);
+void wt__lattice_params_default(wt_lattice_params *p);
 
 /* Integrates the lattice from the initial state until the motion decays (or t_max).
  * Errors: WT_EINVAL for parameters out of range (err names the field "lattice/<name>"),
  * WT_ENOMEM, WT_ESOLVER when the integrator fails. res is filled on success (clear it with
- * wt_lattice_result_clear). pg may be NULL; its cancel flag is polled. */
-wt_status wt_lattice_run(const wt_lattice_params *p, wt_lattice_result *res, wt_progress *pg, wt_error *err);
-void wt_lattice_result_clear(wt_lattice_result *res);
+ * wt__lattice_result_clear). pg may be NULL; its cancel flag is polled. */
+wt_status wt__lattice_run(const wt_lattice_params *p, wt_lattice_result *res, wt_progress *pg, wt_error *err);
+void wt__lattice_result_clear(wt_lattice_result *res);
 
 /* The radial/hoop spring law per unit volume, exposed for tests and documentation plots: the
  * stress (Pa) of a spring in state (branch 0 loading, 1 unloading/reloading, 2 torn) with largest
  * strain em at strain e, and its work (dissipated + stored, J/m3). Modulus E/(1 + nu). */
-double wt_lattice_spring_stress(const wt_lattice_params *p, int branch, double em, double e);
-double wt_lattice_spring_work(const wt_lattice_params *p, int branch, double em, double e);
+double wt__lattice_spring_stress(const wt_lattice_params *p, int branch, double em, double e);
+double wt__lattice_spring_work(const wt_lattice_params *p, int branch, double em, double e);
 
 #endif

@@ -28,20 +28,20 @@
 #include "cavity.h"
 #include "target.h"
 
-const char *const wt_strain_outer_names[] = {"infinite", "fixed", "free", NULL};
+const char *const wt__strain_outer_names[] = {"infinite", "fixed", "free", NULL};
 
-void wt_strain_spec_free(wt_strain_spec *s)
+void wt__strain_spec_free(wt_strain_spec *s)
 {
     if (!s) return;
     free(s->points);
     free(s);
 }
 
-wt_status wt_strain_check_points(const wt_strain_spec *s, const wt_target *tg, wt_error *err)
+wt_status wt__strain_check_points(const wt_strain_spec *s, const wt_target *tg, wt_error *err)
 {
     for (size_t i = 0; s && i < s->n_points; i++) {
         wt_vec3 x = wt_v3(s->points[i][0], s->points[i][1], s->points[i][2]);
-        if (wt_target_material_index_at(tg, x) < 0) {
+        if (wt__target_material_index_at(tg, x) < 0) {
             char path[64];
             snprintf(path, sizeof path, "/cavity/strain/points/%zu", i);
             return wt_error_set(err, WT_ERANGE, path, "the point (%g, %g, %g) m is outside the target", x.x, x.y, x.z);
@@ -50,7 +50,7 @@ wt_status wt_strain_check_points(const wt_strain_spec *s, const wt_target *tg, w
     return WT_OK;
 }
 
-void wt_strain_displacement_coeffs(wt_strain_outer outer, double R0, double R_out, double nu, double r_wall,
+void wt__strain_displacement_coeffs(wt_strain_outer outer, double R0, double R_out, double nu, double r_wall,
                                    double *a, double *b)
 {
     double uw = r_wall - R0;
@@ -72,7 +72,7 @@ void wt_strain_displacement_coeffs(wt_strain_outer outer, double R0, double R_ou
     }
 }
 
-void wt_strain_at(double a, double b, double R, double dudz, wt_strain_state *o)
+void wt__strain_at(double a, double b, double R, double dudz, wt_strain_state *o)
 {
     double Frr = 1.0 + a - b / (R * R), Ftt = 1.0 + a + b / (R * R), Frz = dudz;
     /* C block in (R, Z): [[Frr^2, Frr Frz], [Frr Frz, 1 + Frz^2]] */
@@ -133,7 +133,7 @@ static double hist_at(const wt_tract *t, const wt_tract_station *S, double tau)
 
 static void coeffs_of(const ctx *c, const wt_tract_station *S, double r_wall, double *a, double *b)
 {
-    wt_strain_displacement_coeffs(c->spec->outer, S->R_ref, c->spec->outer_factor * S->R_ref, S->nu, r_wall, a, b);
+    wt__strain_displacement_coeffs(c->spec->outer, S->R_ref, c->spec->outer_factor * S->R_ref, S->nu, r_wall, a, b);
 }
 
 /* Radial displacement at reference radius R of station m at absolute time tabs. */
@@ -168,14 +168,14 @@ static void station_strains(const ctx *c, size_t k, double R, wt_strain_state *f
         double a, b;
         coeffs_of(c, S, rw, &a, &b);
         wt_strain_state st;
-        wt_strain_at(a, b, R, dudz_of(c, k, R, S->t_pass + tau), &st);
+        wt__strain_at(a, b, R, dudz_of(c, k, R, S->t_pass + tau), &st);
         if (st.p_max > best) best = st.p_max;
         if (j + 1 == t->n_hist) *fin = st;
     }
     *pmax_t = best;
 }
 
-double wt_strain_damage_radius(const wt_tract *t, size_t k, double eps_d, wt_strain_outer outer, double outer_factor)
+double wt__strain_damage_radius(const wt_tract *t, size_t k, double eps_d, wt_strain_outer outer, double outer_factor)
 {
     const wt_tract_station *S = &t->st[k];
     if (!S->lattice) return NAN;
@@ -230,7 +230,7 @@ static double nearest_on_tract(const wt_tract *t, wt_vec3 x, size_t *k_out, doub
     return best;
 }
 
-void wt_strain_out_free(wt_strain_out *o)
+void wt__strain_out_free(wt_strain_out *o)
 {
     if (!o) return;
     free(o->s);
@@ -310,7 +310,7 @@ static void point_query(const ctx *c, const double x_in[3], wt_strain_point *po)
     if (po->valid) station_strains(c, kn, R, &po->final, &po->max_over_time);
 }
 
-wt_status wt_strain_run(const wt_strain_spec *spec, const wt_tract *t, wt_strain_out **out, wt_progress *pg)
+wt_status wt__strain_run(const wt_strain_spec *spec, const wt_tract *t, wt_strain_out **out, wt_progress *pg)
 {
     *out = NULL;
     ctx c = {spec, t, t->n_hist ? t->tau[t->n_hist - 1] : 0};
@@ -329,7 +329,7 @@ wt_status wt_strain_run(const wt_strain_spec *spec, const wt_tract *t, wt_strain
         for (size_t i = 0; ok && i < spec->n_offsets; i++) ok = profile_alloc(&o->at_offset[i], t->n);
     }
     if (!ok) {
-        wt_strain_out_free(o);
+        wt__strain_out_free(o);
         return wt_error_set(wt_progress_error(pg), WT_ENOMEM, "", "out of memory");
     }
     for (size_t k = 0; k < t->n; k++) o->s[k] = t->st[k].s;
@@ -339,7 +339,7 @@ wt_status wt_strain_run(const wt_strain_spec *spec, const wt_tract *t, wt_strain
         o->offsets[i] = spec->offsets[i];
         profile_fill(&c, spec->offsets[i], &o->at_offset[i]);
         if (wt_progress_check(pg) != WT_OK) {
-            wt_strain_out_free(o);
+            wt__strain_out_free(o);
             return pg->err.status;
         }
     }

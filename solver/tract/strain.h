@@ -26,7 +26,7 @@ struct wt_target;
 
 typedef enum wt_strain_outer { WT_STRAIN_INFINITE, WT_STRAIN_FIXED, WT_STRAIN_FREE } wt_strain_outer;
 /* "infinite", "fixed", "free" (NULL-terminated): the case's and the result's names. */
-extern const char *const wt_strain_outer_names[];
+extern const char *const wt__strain_outer_names[];
 
 #define WT_STRAIN_MAX_OFFSETS 64
 #define WT_STRAIN_MAX_POINTS 100000
@@ -41,11 +41,11 @@ typedef struct wt_strain_spec {
     double outer_factor;                   /* outer radius / R_0 for fixed and free (20) */
 } wt_strain_spec;
 
-/* The section is read by solver/input/tract_case.c (wt_strain_spec_parse). */
-void wt_strain_spec_free(wt_strain_spec *s);
+/* The section is read by solver/input/tract_case.c (wt__strain_spec_parse). */
+void wt__strain_spec_free(wt_strain_spec *s);
 
 /* Rejects query points outside the target (WT_ERANGE, path "/cavity/strain/points/<i>"). */
-wt_status wt_strain_check_points(const wt_strain_spec *s, const struct wt_target *tg, wt_error *err);
+wt_status wt__strain_check_points(const wt_strain_spec *s, const struct wt_target *tg, wt_error *err);
 
 /* Strain state of the annulus at reference radius R (>= R0) for wall radius r_wall, with the
  * axial gradient dudz of the radial displacement: coordinate strains (radial, circumferential,
@@ -55,14 +55,14 @@ typedef struct wt_strain_state {
     double radial, circumferential, axial;
     double p_radial, p_circumferential, p_axial, p_max;
 } wt_strain_state;
-void wt_strain_displacement_coeffs(wt_strain_outer outer, double R0, double R_out, double nu, double r_wall,
+void wt__strain_displacement_coeffs(wt_strain_outer outer, double R0, double R_out, double nu, double r_wall,
                                    double *a, double *b);
-void wt_strain_at(double a, double b, double R, double dudz, wt_strain_state *out);
+void wt__strain_at(double a, double b, double R, double dudz, wt_strain_state *out);
 
 /* Final radius (m) of the outermost material of station k whose largest principal strain over
  * all time reached eps_d (the station's permanent radius when even the wall stayed below it;
  * NaN for a station without a lattice). Monotone search on the reference radius. */
-double wt_strain_damage_radius(const struct wt_tract *t, size_t k, double eps_d, wt_strain_outer outer,
+double wt__strain_damage_radius(const struct wt_tract *t, size_t k, double eps_d, wt_strain_outer outer,
                                double outer_factor);
 
 /* The final strain state and the largest principal strain over all time of one material
@@ -101,9 +101,9 @@ typedef struct wt_strain_out {
     wt_strain_point *points;      /* the case's query points */
 } wt_strain_out;
 
-/* Evaluates the strains of spec around the tract t. *out is new (free with wt_strain_out_free).
+/* Evaluates the strains of spec around the tract t. *out is new (free with wt__strain_out_free).
  * Errors: WT_ENOMEM; cancellation through pg. */
-wt_status wt_strain_run(const wt_strain_spec *s, const struct wt_tract *t, wt_strain_out **out, wt_progress *pg);
-void wt_strain_out_free(wt_strain_out *o);
+wt_status wt__strain_run(const wt_strain_spec *s, const struct wt_tract *t, wt_strain_out **out, wt_progress *pg);
+void wt__strain_out_free(wt_strain_out *o);
 
 #endif

@@ -37,12 +37,12 @@
 #define WT_BARRIER_K 6.63
 
 /* p_b of (B-1), Pa; NaN when the material lacks a tensile strength or failure strain. */
-double wt_barrier_pressure(const wt_material *m);
+double wt__barrier_pressure(const wt_material *m);
 /* e_b of (B-2), J/m2, for a layer of thickness h (m). */
-double wt_barrier_energy_density(const wt_material *m, double h);
+double wt__barrier_energy_density(const wt_material *m, double h);
 /* v_b of (B-3), m/s, for a body of mass m_kg and presented area area_m2. */
-double wt_barrier_perforation_velocity(const wt_material *m, double h, double m_kg, double area_m2);
+double wt__barrier_perforation_velocity(const wt_material *m, double h, double m_kg, double area_m2);
 /* The residual velocity after perforation at speed v (0 when v <= v_b). */
-double wt_barrier_residual_velocity(double v, double v_b);
+double wt__barrier_residual_velocity(double v, double v_b);
 
 #endif

@@ -45,7 +45,7 @@ static int model_f(const gsl_vector *x, void *params, gsl_vector *f)
             gsl_vector_set(f, i, 1e3 * (fabs(fmin(r.alpha, 0)) + fabs(fmin(r.beta, 0)) + fabs(fmin(r.gamma, 0))));
             continue;
         }
-        double m = wt_retard_depth(&r, fd->v[i]);
+        double m = wt__retard_depth(&r, fd->v[i]);
         gsl_vector_set(f, i, isfinite(m) ? m - fd->d[i] : 1e6);
     }
     return GSL_SUCCESS;
@@ -59,7 +59,7 @@ typedef struct moment_ctx {
 static double moment_integrand(double u, void *p)
 {
     const moment_ctx *m = p;
-    double R = wt_retard_accel(m->r, u);
+    double R = wt__retard_accel(m->r, u);
     return pow(u, m->power) / (R * R);
 }
 
@@ -199,7 +199,7 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-wt_status wt_calib_fit(const double *v, const double *depth, const double *geo, size_t n, wt_calib_result *out,
+wt_status wt__calib_fit(const double *v, const double *depth, const double *geo, size_t n, wt_calib_result *out,
                        double *residual, wt_error *err)
 {
     memset(out, 0, sizeof *out);
@@ -258,12 +258,12 @@ wt_status wt_calib_fit(const double *v, const double *depth, const double *geo, 
     out->rms_residual = sqrt(best_ssr / (double)n);
     out->n_points = n;
     out->iterations = best_iters;
-    wt_retard_expansion_of(&out->coef, &out->implied);
+    wt__retard_expansion_of(&out->coef, &out->implied);
     if (residual)
         for (size_t i = 0; i < n; i++) {
             double g = geo ? geo[i] : 1.0;
             wt_retard r = {g * out->coef.alpha, g * out->coef.beta, g * out->coef.gamma};
-            residual[i] = wt_retard_depth(&r, v[i]) - depth[i];
+            residual[i] = wt__retard_depth(&r, v[i]) - depth[i];
         }
 
     /* Eq. (1-2) fitted to the lower and upper halves of the data by speed. */

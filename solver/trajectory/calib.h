@@ -32,7 +32,7 @@ typedef struct wt_calib_result {
 
 /* v, depth: n >= 4 points (m/s, m); geo may be NULL (all 1). residual (may be NULL) receives
  * model - data per point. Errors: WT_EINVAL (bad data), WT_ENOCONV. */
-wt_status wt_calib_fit(const double *v, const double *depth, const double *geo, size_t n, wt_calib_result *out,
+wt_status wt__calib_fit(const double *v, const double *depth, const double *geo, size_t n, wt_calib_result *out,
                        double *residual, wt_error *err);
 
 /* The fit of a table of experiments, wt_calib_table: include/wt/calibration.h. */

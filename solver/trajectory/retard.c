@@ -56,7 +56,7 @@ const wt_retard_ref *wt_retard_ref_find(const char *name)
 
 const char *const *wt_retard_ref_names(void) { return builtin_ref_names; }
 
-double wt_retard_accel(const wt_retard *r, double v) { return r->alpha + v * (r->beta + v * r->gamma); }
+double wt__retard_accel(const wt_retard *r, double v) { return r->alpha + v * (r->beta + v * r->gamma); }
 
 /* g(T) of the header comment, for the time T measured from rest. */
 static double g_of_time(const wt_retard *r, double T)
@@ -74,7 +74,7 @@ static double g_of_time(const wt_retard *r, double T)
     return h;
 }
 
-double wt_retard_time_to_stop(const wt_retard *r, double v)
+double wt__retard_time_to_stop(const wt_retard *r, double v)
 {
     if (v <= 0) return 0.0;
     if (!(r->alpha > 0)) return INFINITY;
@@ -91,10 +91,10 @@ double wt_retard_time_to_stop(const wt_retard *r, double v)
     return 2.0 * w;
 }
 
-double wt_retard_time_between(const wt_retard *r, double v_lo, double v_hi)
+double wt__retard_time_between(const wt_retard *r, double v_lo, double v_hi)
 {
     if (v_hi <= v_lo) return 0.0;
-    if (r->alpha > 0) return wt_retard_time_to_stop(r, v_hi) - wt_retard_time_to_stop(r, v_lo);
+    if (r->alpha > 0) return wt__retard_time_to_stop(r, v_hi) - wt__retard_time_to_stop(r, v_lo);
     if (!(v_lo > 0)) return INFINITY;
     if (r->beta > 0) /* integral du / (u (beta + gamma u)) */
         return (log(v_hi / v_lo) - log1p(r->gamma * (v_hi - v_lo) / (r->beta + r->gamma * v_lo))) / r->beta;
@@ -105,7 +105,7 @@ double wt_retard_time_between(const wt_retard *r, double v_lo, double v_hi)
 static double depth_integrand(double u, void *p)
 {
     const wt_retard *r = p;
-    return u / wt_retard_accel(r, u);
+    return u / wt__retard_accel(r, u);
 }
 
 static double depth_by_quadrature(const wt_retard *r, double v)
@@ -117,7 +117,7 @@ static double depth_by_quadrature(const wt_retard *r, double v)
     return res;
 }
 
-double wt_retard_depth(const wt_retard *r, double v)
+double wt__retard_depth(const wt_retard *r, double v)
 {
     if (v <= 0) return 0.0;
     double a = r->alpha, b = r->beta, c = r->gamma;
@@ -133,13 +133,13 @@ double wt_retard_depth(const wt_retard *r, double v)
         return v / b - a / (b * b) * log1p(x);
     }
     double t1 = log1p(v * (b + c * v) / a) / (2.0 * c);
-    double t2 = b * wt_retard_time_to_stop(r, v) / (2.0 * c);
+    double t2 = b * wt__retard_time_to_stop(r, v) / (2.0 * c);
     double d = t1 - t2;
     if (!(d > 1e-4 * t1)) return depth_by_quadrature(r, v); /* more than 4 digits cancel */
     return d;
 }
 
-wt_status wt_retard_depth_inverse(const wt_retard *r, double d, double *v)
+wt_status wt__retard_depth_inverse(const wt_retard *r, double d, double *v)
 {
     if (!(d >= 0) || !isfinite(d)) return WT_ERANGE;
     if (d == 0) {
@@ -150,7 +150,7 @@ wt_status wt_retard_depth_inverse(const wt_retard *r, double d, double *v)
     double lo = 0, hi = r->alpha > 0 ? sqrt(2.0 * r->alpha * d) : 1.0;
     if (!(hi > 0)) hi = 1.0;
     int n = 0;
-    while (wt_retard_depth(r, hi) < d) {
+    while (wt__retard_depth(r, hi) < d) {
         lo = hi;
         hi *= 2.0;
         if (++n > 200 || !isfinite(hi)) return WT_ERANGE;
@@ -158,12 +158,12 @@ wt_status wt_retard_depth_inverse(const wt_retard *r, double d, double *v)
     /* Safeguarded Newton on f(v) = delta(v) - d, f'(v) = v / R(v). */
     double x = 0.5 * (lo + hi);
     for (int it = 0; it < 100; it++) {
-        double f = wt_retard_depth(r, x) - d;
+        double f = wt__retard_depth(r, x) - d;
         if (f > 0)
             hi = x;
         else
             lo = x;
-        double fp = x / wt_retard_accel(r, x);
+        double fp = x / wt__retard_accel(r, x);
         double xn = fp > 0 ? x - f / fp : 0.5 * (lo + hi);
         if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
         if (fabs(xn - x) <= 1e-14 * xn || hi - lo <= 1e-15 * hi) {
@@ -175,24 +175,24 @@ wt_status wt_retard_depth_inverse(const wt_retard *r, double d, double *v)
     return WT_ENOCONV;
 }
 
-wt_status wt_retard_speed_at_depth(const wt_retard *r, double v0, double x, double *v)
+wt_status wt__retard_speed_at_depth(const wt_retard *r, double v0, double x, double *v)
 {
-    double rest = wt_retard_depth(r, v0) - x;
+    double rest = wt__retard_depth(r, v0) - x;
     if (!(rest > 0)) {
         *v = 0;
         return WT_OK;
     }
-    return wt_retard_depth_inverse(r, rest, v);
+    return wt__retard_depth_inverse(r, rest, v);
 }
 
-wt_status wt_retard_speed_at_time(const wt_retard *r, double v0, double t, double *v)
+wt_status wt__retard_speed_at_time(const wt_retard *r, double v0, double t, double *v)
 {
     if (t <= 0) {
         *v = v0;
         return WT_OK;
     }
     if (r->alpha > 0) {
-        double rest = wt_retard_time_to_stop(r, v0) - t;
+        double rest = wt__retard_time_to_stop(r, v0) - t;
         if (!(rest > 0)) {
             *v = 0;
             return WT_OK;
@@ -215,30 +215,30 @@ wt_status wt_retard_speed_at_time(const wt_retard *r, double v0, double t, doubl
     return WT_OK;
 }
 
-void wt_retard_motion_init(const wt_retard *r, double v0, wt_retard_motion *m)
+void wt__retard_motion_init(const wt_retard *r, double v0, wt_retard_motion *m)
 {
     m->v0 = v0;
-    m->depth0 = wt_retard_depth(r, v0);
-    m->time0 = wt_retard_time_to_stop(r, v0);
+    m->depth0 = wt__retard_depth(r, v0);
+    m->time0 = wt__retard_time_to_stop(r, v0);
 }
 
 /* delta(v) when its time to stop T(v) is already known (alpha, gamma > 0: the form of
- * wt_retard_depth without its arctangent). */
+ * wt__retard_depth without its arctangent). */
 static double depth_given_time(const wt_retard *r, double v, double T)
 {
     double a = r->alpha, b = r->beta, c = r->gamma;
-    if (!(a > 0 && c > 0) || v <= 0) return wt_retard_depth(r, v);
+    if (!(a > 0 && c > 0) || v <= 0) return wt__retard_depth(r, v);
     double t1 = log1p(v * (b + c * v) / a) / (2.0 * c);
     double d = t1 - b * T / (2.0 * c);
     if (!(d > 1e-4 * t1)) return depth_by_quadrature(r, v); /* more than 4 digits cancel */
     return d;
 }
 
-void wt_retard_motion_at(const wt_retard *r, const wt_retard_motion *m, double t, double *v, double *x)
+void wt__retard_motion_at(const wt_retard *r, const wt_retard_motion *m, double t, double *v, double *x)
 {
     if (!(r->alpha > 0) || t <= 0) {
-        wt_retard_speed_at_time(r, m->v0, t, v);
-        *x = m->depth0 - wt_retard_depth(r, *v);
+        wt__retard_speed_at_time(r, m->v0, t, v);
+        *x = m->depth0 - wt__retard_depth(r, *v);
         return;
     }
     double rest = m->time0 - t;
@@ -254,7 +254,7 @@ void wt_retard_motion_at(const wt_retard *r, const wt_retard_motion *m, double t
 
 static double ratio(double num, double den) { return den > 0 && isfinite(num) ? num / den : NAN; }
 
-wt_status wt_retard_scale(const wt_retard_ref *ref, const wt_material *ref_target, double m, double D,
+wt_status wt__retard_scale(const wt_retard_ref *ref, const wt_material *ref_target, double m, double D,
                           const wt_material *tgt, wt_beta_scaling bs, wt_retard *out, wt_error *err)
 {
     if (!(m > 0) || !(D > 0)) return wt_error_set(err, WT_ERANGE, "", "projectile mass and diameter must be positive");
@@ -277,7 +277,7 @@ wt_status wt_retard_scale(const wt_retard_ref *ref, const wt_material *ref_targe
     return WT_OK;
 }
 
-void wt_retard_expansion_of(const wt_retard *r, wt_retard_expansion *e)
+void wt__retard_expansion_of(const wt_retard *r, wt_retard_expansion *e)
 {
     double a = r->alpha, b = r->beta, c = r->gamma;
     /* u/R = (u/a)(1 - (b/a)u + ((b/a)^2 - c/a)u^2 - ...) integrated term by term. */
@@ -290,14 +290,14 @@ void wt_retard_expansion_of(const wt_retard *r, wt_retard_expansion *e)
     e->c_hi = c > 0 ? -(b * b - a * c) / (2.0 * c * c * c) : NAN;
 }
 
-void wt_threshold_compute(const wt_retard *r, double D, double rho_p, const wt_small_depth_ref *sd,
+void wt__threshold_compute(const wt_retard *r, double D, double rho_p, const wt_small_depth_ref *sd,
                           double E_ratio, wt_threshold *out)
 {
     /* Section 1.1.2: penetration needs an indentation of one diameter; delta ~ a v^2 with
      * a = 1/(2 alpha) at low speed gives v_min = sqrt(d/a) = sqrt(2 alpha d). */
     out->static_limit = r->alpha > 0 ? sqrt(2.0 * r->alpha * D) : 0.0;
     double v;
-    out->law_inverse = wt_retard_depth_inverse(r, D, &v) == WT_OK ? v : NAN;
+    out->law_inverse = wt__retard_depth_inverse(r, D, &v) == WT_OK ? v : NAN;
     /* Eq. (1-10), (1-11): sigma_c = (2/3) rho_r v_cr^2 for the reference target, scaled to
      * this target like alpha (E/E_r); v_c = sqrt(3 sigma_c / (2 rho)). */
     if (sd && sd->v_cr > 0 && sd->density > 0) {
@@ -309,7 +309,7 @@ void wt_threshold_compute(const wt_retard *r, double D, double rho_p, const wt_s
     }
 }
 
-double wt_small_depth(double rho_p, double v, double D, double sigma_c)
+double wt__small_depth(double rho_p, double v, double D, double sigma_c)
 {
     return rho_p * v * v * D / (3.0 * sigma_c);
 }

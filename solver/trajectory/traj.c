@@ -7,11 +7,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-const char *const wt_outcome_names[] = {"stopped", "perforated", "no_penetration", "ricochet", NULL};
+const char *const wt__outcome_names[] = {"stopped", "perforated", "no_penetration", "ricochet", NULL};
 
-void wt_traj_init(wt_traj *tr) { memset(tr, 0, sizeof *tr); }
+void wt__traj_init(wt_traj *tr) { memset(tr, 0, sizeof *tr); }
 
-void wt_traj_clear(wt_traj *tr)
+void wt__traj_clear(wt_traj *tr)
 {
     if (!tr) return;
     free(tr->s);
@@ -19,7 +19,7 @@ void wt_traj_clear(wt_traj *tr)
     memset(tr, 0, sizeof *tr);
 }
 
-wt_status wt_traj_push(wt_traj *tr, const wt_traj_sample *s)
+wt_status wt__traj_push(wt_traj *tr, const wt_traj_sample *s)
 {
     if (tr->n == tr->cap) {
         size_t nc = tr->cap ? 2 * tr->cap : 256;
@@ -32,7 +32,7 @@ wt_status wt_traj_push(wt_traj *tr, const wt_traj_sample *s)
     return WT_OK;
 }
 
-wt_status wt_traj_push_crossing(wt_traj *tr, const wt_traj_crossing *c)
+wt_status wt__traj_push_crossing(wt_traj *tr, const wt_traj_crossing *c)
 {
     if (tr->n_cross == tr->cap_cross) {
         size_t nc = tr->cap_cross ? 2 * tr->cap_cross : 8;
@@ -45,7 +45,7 @@ wt_status wt_traj_push_crossing(wt_traj *tr, const wt_traj_crossing *c)
     return WT_OK;
 }
 
-void wt_traj_sample_set_yaw(wt_traj_sample *s)
+void wt__traj_sample_set_yaw(wt_traj_sample *s)
 {
     double sp = wt_v3_norm(s->v);
     if (!(sp > 0)) {
@@ -57,13 +57,13 @@ void wt_traj_sample_set_yaw(wt_traj_sample *s)
     s->yaw = acos(c > 1 ? 1 : c < -1 ? -1 : c);
 }
 
-double wt_traj_sample_yaw_flight(const wt_traj_sample *s, wt_vec3 direction)
+double wt__traj_sample_yaw_flight(const wt_traj_sample *s, wt_vec3 direction)
 {
     double c = s->rot[0][0] * direction.x + s->rot[1][0] * direction.y + s->rot[2][0] * direction.z;
     return acos(c > 1 ? 1 : c < -1 ? -1 : c);
 }
 
-void wt_traj_initial_rotation(wt_vec3 d, double yaw, double rot[3][3])
+void wt__traj_initial_rotation(wt_vec3 d, double yaw, double rot[3][3])
 {
     wt_vec3 x = wt_v3_unit(d);
     wt_vec3 ref = fabs(x.y) < 0.9 ? wt_v3(0, 1, 0) : wt_v3(0, 0, 1);

@@ -22,7 +22,7 @@ typedef enum wt_outcome {
     WT_OUTCOME_NO_PENETRATION,
     WT_OUTCOME_RICOCHET
 } wt_outcome;
-extern const char *const wt_outcome_names[];
+extern const char *const wt__outcome_names[];
 
 typedef struct wt_traj_sample {
     double t;          /* s since first contact */
@@ -31,7 +31,7 @@ typedef struct wt_traj_sample {
     wt_vec3 omega;     /* angular velocity, body axes, rad/s */
     double rot[3][3];  /* body-to-target rotation (columns: body axes in the target frame) */
     double yaw;        /* angle between the body x axis and the current velocity, rad (it swings
-                        * as the body comes to rest; see wt_traj_sample_yaw_flight) */
+                        * as the body comes to rest; see wt__traj_sample_yaw_flight) */
     wt_vec3 force;     /* resultant retarding force, target frame, N */
     wt_vec3 moment;    /* its moment about the centre of mass, body axes, N m */
     double work;       /* work of the retarding forces since first contact, J (<= 0) */
@@ -75,23 +75,23 @@ typedef struct wt_traj {
     double kinetic_energy_lost; /* J (translation + rotation) */
 } wt_traj;
 
-void wt_traj_init(wt_traj *tr);
-void wt_traj_clear(wt_traj *tr);
+void wt__traj_init(wt_traj *tr);
+void wt__traj_clear(wt_traj *tr);
 /* Appends a sample (copied). WT_ENOMEM on allocation failure. */
-wt_status wt_traj_push(wt_traj *tr, const wt_traj_sample *s);
+wt_status wt__traj_push(wt_traj *tr, const wt_traj_sample *s);
 /* Appends a crossing (copied). WT_ENOMEM on allocation failure. */
-wt_status wt_traj_push_crossing(wt_traj *tr, const wt_traj_crossing *c);
+wt_status wt__traj_push_crossing(wt_traj *tr, const wt_traj_crossing *c);
 /* Sets the sample's yaw from its rotation and velocity. */
-void wt_traj_sample_set_yaw(wt_traj_sample *s);
+void wt__traj_sample_set_yaw(wt_traj_sample *s);
 /* The angle between the body x axis and the initial line of flight direction (unit), rad: the
  * rotation of the body since entry (the seed's "rotation vs depth"), well defined at rest. */
-double wt_traj_sample_yaw_flight(const wt_traj_sample *s, wt_vec3 direction);
+double wt__traj_sample_yaw_flight(const wt_traj_sample *s, wt_vec3 direction);
 
 /* Its JSON form: solver/output/traj_json.h. */
 
 /* Initial orientation (DESIGN.md): at zero yaw body x is the line of flight d (unit), body y
  * the part of the target +y axis normal to d (target +z when d is along y), body z = x X y;
  * yaw then turns the body about its z axis, +x toward +y. */
-void wt_traj_initial_rotation(wt_vec3 d, double yaw, double rot[3][3]);
+void wt__traj_initial_rotation(wt_vec3 d, double yaw, double rot[3][3]);
 
 #endif

@@ -4,7 +4,7 @@
  * delta(v_in) - delta(v) and the time as T(v_in) - T(v) (retard.c). A layer of thickness L is
  * crossed when delta(v_in) > L, leaving at v_out = delta^-1(delta(v_in) - L). Samples are
  * uniform in time; within a layer v(t) is the closed-form inverse of T, and the depth follows
- * from v(t) and the known time left to stop (wt_retard_motion_at: delta and T of the layer's
+ * from v(t) and the known time left to stop (wt__retard_motion_at: delta and T of the layer's
  * entry computed once), with nothing allocated beyond the result's arrays.
  */
 #include "traj1d.h"
@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-void wt_traj1d_clear(wt_traj1d *t)
+void wt__traj1d_clear(wt_traj1d *t)
 {
     if (!t) return;
     free(t->cross);
@@ -30,7 +30,7 @@ static double end_speed(const wt_retard *r, double stop_speed)
     return r->alpha > 0 ? 0.0 : stop_speed;
 }
 
-wt_status wt_traj1d_solve(const wt_traj1d_layer *layers, size_t n_layers, double v0, double stop_speed,
+wt_status wt__traj1d_solve(const wt_traj1d_layer *layers, size_t n_layers, double v0, double stop_speed,
                           long n_samples, wt_traj1d *out, wt_error *err)
 {
     memset(out, 0, sizeof *out);
@@ -48,23 +48,23 @@ wt_status wt_traj1d_solve(const wt_traj1d_layer *layers, size_t n_layers, double
         c->v_in = v;
         c->t_in = t;
         double v_end = end_speed(r, stop_speed);
-        double reach = wt_retard_depth(r, v) - wt_retard_depth(r, v_end);
+        double reach = wt__retard_depth(r, v) - wt__retard_depth(r, v_end);
         if (v <= v_end) reach = 0;
         if (reach <= layers[i].thickness) { /* comes to rest (or to the stop speed) here */
             c->v_out = v_end < v ? v_end : v;
             c->x_out = x + reach;
-            c->t_out = t + wt_retard_time_between(r, c->v_out, v);
+            c->t_out = t + wt__retard_time_between(r, c->v_out, v);
             x = c->x_out;
             t = c->t_out;
             v = 0;
             break;
         }
         double vo;
-        wt_status s = wt_retard_speed_at_depth(r, v, layers[i].thickness, &vo);
+        wt_status s = wt__retard_speed_at_depth(r, v, layers[i].thickness, &vo);
         if (s != WT_OK) return wt_error_set(err, s, "", "no exit speed from layer %zu", i);
         c->v_out = vo;
         c->x_out = x + layers[i].thickness;
-        c->t_out = t + wt_retard_time_between(r, vo, v);
+        c->t_out = t + wt__retard_time_between(r, vo, v);
         x = c->x_out;
         t = c->t_out;
         v = vo;
@@ -83,20 +83,20 @@ wt_status wt_traj1d_solve(const wt_traj1d_layer *layers, size_t n_layers, double
     if (!out->t || !out->x || !out->v) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
     size_t k = 0;
     wt_retard_motion mo; /* of the layer k, from its entry */
-    wt_retard_motion_init(&layers[0].coef, out->cross[0].v_in, &mo);
+    wt__retard_motion_init(&layers[0].coef, out->cross[0].v_in, &mo);
     for (size_t j = 0; j < n; j++) {
         double tj = out->time * (double)j / (double)(n - 1);
         while (k + 1 < out->n_cross && tj > out->cross[k].t_out) {
             k++;
-            wt_retard_motion_init(&layers[k].coef, out->cross[k].v_in, &mo);
+            wt__retard_motion_init(&layers[k].coef, out->cross[k].v_in, &mo);
         }
         const wt_traj1d_crossing *c = &out->cross[k];
         const wt_retard *r = &layers[k].coef;
         double vj, dx;
-        wt_retard_motion_at(r, &mo, tj - c->t_in, &vj, &dx);
+        wt__retard_motion_at(r, &mo, tj - c->t_in, &vj, &dx);
         if (vj < c->v_out) {
             vj = c->v_out;
-            dx = mo.depth0 - wt_retard_depth(r, vj);
+            dx = mo.depth0 - wt__retard_depth(r, vj);
         }
         double xj = c->x_in + dx;
         if (xj > c->x_out) xj = c->x_out;

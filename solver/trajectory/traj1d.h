@@ -37,9 +37,9 @@ typedef struct wt_traj1d {
  * falls below stop_speed (needed for layers without static resistance, alpha = 0) or the
  * body leaves the last finite layer. n_samples >= 2 samples of (t, x, v) are produced (none
  * when n_samples is 0).
- * Outputs are allocated in out; free with wt_traj1d_clear(). */
-wt_status wt_traj1d_solve(const wt_traj1d_layer *layers, size_t n_layers, double v0, double stop_speed,
+ * Outputs are allocated in out; free with wt__traj1d_clear(). */
+wt_status wt__traj1d_solve(const wt_traj1d_layer *layers, size_t n_layers, double v0, double stop_speed,
                           long n_samples, wt_traj1d *out, wt_error *err);
-void wt_traj1d_clear(wt_traj1d *t);
+void wt__traj1d_clear(wt_traj1d *t);
 
 #endif

@@ -33,16 +33,16 @@
 
 #include "barrier.h"
 
-const char *const wt_area_law_names[] = {"seed", "sphere_consistent", NULL};
+const char *const wt__area_law_names[] = {"seed", "sphere_consistent", NULL};
 
-void wt_traj_area_factors(wt_area_law law, double k[3])
+void wt__traj_area_factors(wt_area_law law, double k[3])
 {
     k[0] = 1.0;
     k[1] = law == WT_AREA_SPHERE_CONSISTENT ? 1.5 : 1.0;
     k[2] = law == WT_AREA_SPHERE_CONSISTENT ? 2.0 : 1.0;
 }
 
-void wt_traj_opts_default(wt_traj_opts *o)
+void wt__traj_opts_default(wt_traj_opts *o)
 {
     memset(o, 0, sizeof *o);
     o->dof = 6;
@@ -57,15 +57,15 @@ void wt_traj_opts_default(wt_traj_opts *o)
     o->smooth_interfaces = 1;
 }
 
-void wt_traj_rigid_of_body(const wt_body *b, wt_traj_rigid *out)
+void wt__traj_rigid_of_body(const wt_body *b, wt_traj_rigid *out)
 {
     memset(out, 0, sizeof *out);
-    out->mass = wt_body_mass(b);
-    out->com = wt_body_center_of_mass(b);
-    wt_body_inertia(b, out->inertia);
-    out->n_els = wt_body_elements(b, &out->els);
-    out->n_extra = wt_body_key_points(b, &out->extra_points);
-    out->presented_diameter = wt_body_presented_diameter(b);
+    out->mass = wt__body_mass(b);
+    out->com = wt__body_center_of_mass(b);
+    wt__body_inertia(b, out->inertia);
+    out->n_els = wt__body_elements(b, &out->els);
+    out->n_extra = wt__body_key_points(b, &out->extra_points);
+    out->presented_diameter = wt__body_presented_diameter(b);
     out->body = b;
 }
 
@@ -193,10 +193,10 @@ static size_t embedded_count(const engine *e, const double *y)
     quat_to_rot(y + 9, R);
     wt_vec3 x = wt_v3(y[0], y[1], y[2]);
     size_t count = 0;
-    int m_all = wt_target_ball_material(e->tg, x, e->r_ball);
+    int m_all = wt__target_ball_material(e->tg, x, e->r_ball);
     if (m_all >= -1) return m_all >= 0 ? e->n : 0;
     for (size_t i = 0; i < e->n; i++)
-        if (wt_target_material_index_at(e->tg, point_world(e, i, x, R)) >= 0) count++;
+        if (wt__target_material_index_at(e->tg, point_world(e, i, x, R)) >= 0) count++;
     return count;
 }
 
@@ -259,15 +259,15 @@ static double element_pressure(const engine *e, wt_vec3 P, double vn, double ext
 {
     const wt_target *tg = e->tg;
     if (!(ext > 0)) {
-        int m = wt_target_material_index_at(tg, P);
+        int m = wt__target_material_index_at(tg, P);
         return m >= 0 ? coef_pressure(&e->cs[m], vn, e->inv_veps) : 0.0;
     }
-    int mf = wt_target_material_index_at(tg, wt_v3_axpy(ext, vw, P));
-    int mb = wt_target_material_index_at(tg, wt_v3_axpy(-ext, vw, P));
+    int mf = wt__target_material_index_at(tg, wt_v3_axpy(ext, vw, P));
+    int mb = wt__target_material_index_at(tg, wt_v3_axpy(-ext, vw, P));
     if (mf == mb) return mf >= 0 ? coef_pressure(&e->cs[mf], vn, e->inv_veps) : 0.0;
-    int m = wt_target_material_index_at(tg, P);
-    double gf = mf != m ? disc_beyond(wt_target_next_interface(tg, P, vw) / ext) : 0.0;
-    double gb = mb != m ? disc_beyond(wt_target_next_interface(tg, P, wt_v3_scale(vw, -1.0)) / ext) : 0.0;
+    int m = wt__target_material_index_at(tg, P);
+    double gf = mf != m ? disc_beyond(wt__target_next_interface(tg, P, vw) / ext) : 0.0;
+    double gb = mb != m ? disc_beyond(wt__target_next_interface(tg, P, wt_v3_scale(vw, -1.0)) / ext) : 0.0;
     double p = 0;
     if (m >= 0 && gf + gb < 1.0) p += (1.0 - gf - gb) * coef_pressure(&e->cs[m], vn, e->inv_veps);
     if (gf > 0 && mf >= 0) p += gf * coef_pressure(&e->cs[mf], vn, e->inv_veps);
@@ -318,7 +318,7 @@ static void pass_pressures(engine *e, wt_vec3 x, const double R[3][3], wt_vec3 v
     for (size_t k = 0; k < e->n_cl; k++) {
         size_t i0 = e->cl_begin[k], i1 = e->cl_begin[k + 1];
         wt_vec3 c = wt_v3_add(x, wt_m3_apply(R, wt_v3(e->cl_x[k], e->cl_y[k], e->cl_z[k])));
-        int m = wt_target_ball_material(e->tg, c, e->cl_r[k]);
+        int m = wt__target_ball_material(e->tg, c, e->cl_r[k]);
         if (m >= -1)
             cluster_one_material(e, i0, i1, m >= 0 ? &e->cs[m] : &air, vb, w);
         else
@@ -360,7 +360,7 @@ static void resultant_point(const engine *e, const double *y, wt_vec3 *F, wt_vec
         double s = e->rx[i] * db.x + e->ry[i] * db.y + e->rz[i] * db.z;
         if (s > lead) lead = s;
     }
-    int m = wt_target_material_index_at(e->tg, wt_v3_axpy(lead, dh, x));
+    int m = wt__target_material_index_at(e->tg, wt_v3_axpy(lead, dh, x));
     if (m < 0 || (size_t)m >= e->n_mat) return;
     if (emb) *emb = 1;
     const coef3 *c = &e->cp[m];
@@ -382,7 +382,7 @@ static void resultant(engine *e, const double *y, wt_vec3 *F, wt_vec3 *M, size_t
     wt_vec3 x = wt_v3(y[0], y[1], y[2]), v = wt_v3(y[3], y[4], y[5]), w = wt_v3(y[6], y[7], y[8]);
     wt_vec3 vb = wt_m3_apply_t(R, v);
     double sp = wt_v3_norm(v), sum[6] = {0};
-    int m_all = wt_target_ball_material(e->tg, x, e->r_ball);
+    int m_all = wt__target_ball_material(e->tg, x, e->r_ball);
     if (m_all >= 0) {
         pass_one_material(e, &e->cs[m_all], vb, w, sum);
     } else if (m_all != -1) {
@@ -601,7 +601,7 @@ static wt_status engine_init(engine *e, const wt_traj_rigid *b, const wt_target 
     e->n = b->n_els;
     e->n_pts = b->n_els + b->n_extra;
     e->buf = malloc(12 * (e->n_pts ? e->n_pts : 1) * sizeof *e->buf);
-    e->n_mat = wt_target_material_count(tg);
+    e->n_mat = wt__target_material_count(tg);
     e->cs = calloc(e->n_mat ? e->n_mat : 1, sizeof *e->cs);
     e->cp = calloc(e->n_mat ? e->n_mat : 1, sizeof *e->cp);
     if (!e->buf || !e->cs || !e->cp) {
@@ -622,21 +622,21 @@ static wt_status engine_init(engine *e, const wt_traj_rigid *b, const wt_target 
         return wt_error_set(err, WT_EINVAL, "/projectile", "the body has no surface points");
     }
     double k[3];
-    wt_traj_area_factors(o->area_law, k);
+    wt__traj_area_factors(o->area_law, k);
     double s_r = 0.25 * M_PI * ref->diameter * ref->diameter, pref = ref->mass / s_r;
     for (size_t m = 0; m < e->n_mat; m++) {
-        const wt_material *mat = wt_target_material(tg, m);
+        const wt_material *mat = wt__target_material(tg, m);
         wt_retard c;
         /* The reference's own mass and diameter: geometric factor 1, material ratios only. */
-        s = wt_retard_scale(ref, ref_target, ref->mass, ref->diameter, mat, o->beta_scaling, &c, err);
+        s = wt__retard_scale(ref, ref_target, ref->mass, ref->diameter, mat, o->beta_scaling, &c, err);
         if (s == WT_OK)
             e->cs[m] = (coef3){pref * k[0] * c.alpha, pref * k[1] * c.beta, pref * k[2] * c.gamma};
         if (s == WT_OK && o->force == WT_FORCE_POINT) {
-            s = wt_retard_scale(ref, ref_target, b->mass, b->presented_diameter, mat, o->beta_scaling, &c, err);
+            s = wt__retard_scale(ref, ref_target, b->mass, b->presented_diameter, mat, o->beta_scaling, &c, err);
             e->cp[m] = (coef3){c.alpha, c.beta, c.gamma};
         }
         if (s == WT_OK && mat->barrier) { /* the membrane's failure pressure alone (barrier.h, B-1) */
-            double pb = wt_barrier_pressure(mat);
+            double pb = wt__barrier_pressure(mat);
             e->cs[m] = (coef3){k[0] * pb, 0, 0};
             e->cp[m] = (coef3){pb * 0.25 * M_PI * b->presented_diameter * b->presented_diameter / b->mass, 0, 0};
         }
@@ -648,7 +648,7 @@ static wt_status engine_init(engine *e, const wt_traj_rigid *b, const wt_target 
     return WT_OK;
 }
 
-wt_status wt_traj6d_resultant(const wt_traj_rigid *body, const wt_target *tg, const wt_retard_ref *ref,
+wt_status wt__traj6d_resultant(const wt_traj_rigid *body, const wt_target *tg, const wt_retard_ref *ref,
                               const wt_material *ref_target, const wt_traj_opts *o, wt_vec3 x, wt_vec3 v, wt_vec3 w,
                               const double rot[3][3], wt_vec3 *force, wt_vec3 *moment, size_t *embedded,
                               wt_error *err)
@@ -724,7 +724,7 @@ static void interp(const stored *a, const stored *b, double tau, double *y)
 
 static int material_at_com(const engine *e, const double *y)
 {
-    return wt_target_material_index_at(e->tg, wt_v3(y[0], y[1], y[2]));
+    return wt__target_material_index_at(e->tg, wt_v3(y[0], y[1], y[2]));
 }
 
 /* Bisection in the step from a to b for the first time where f(y) differs from its value at a.
@@ -785,7 +785,7 @@ static void make_sample(engine *e, double t, const double *y, wt_traj_sample *sm
     derivs(e, y, dy, &smp->force, &smp->moment, NULL);
     smp->work = y[13];
     smp->material = material_at_com(e, y);
-    wt_traj_sample_set_yaw(smp);
+    wt__traj_sample_set_yaw(smp);
 }
 
 /* Slides the body along the line of flight to its first contact with the target: returns the
@@ -801,7 +801,7 @@ static wt_status first_contact(const engine *e, const wt_traj_rigid *b, const wt
     int has_fore = 0;
     if (b->body) {
         wt_vec3 pt;
-        wt_body_support(b->body, wt_m3_apply_t(R, l->direction), &pt);
+        wt__body_support(b->body, wt_m3_apply_t(R, l->direction), &pt);
         fore = wt_m3_apply(R, wt_v3_sub(pt, b->com));
         has_fore = 1;
     }
@@ -811,19 +811,19 @@ static wt_status first_contact(const engine *e, const wt_traj_rigid *b, const wt
         double best = INFINITY;
         for (size_t i = 0; i < e->n_pts && !inside; i++) {
             wt_vec3 p = point_world(e, i, c, R);
-            if (wt_target_material_index_at(e->tg, p) >= 0)
+            if (wt__target_material_index_at(e->tg, p) >= 0)
                 inside = 1;
             else {
-                double d = wt_target_next_interface(e->tg, p, l->direction);
+                double d = wt__target_next_interface(e->tg, p, l->direction);
                 if (d < best) best = d;
             }
         }
         if (has_fore && !inside) {
             wt_vec3 p = wt_v3_add(c, fore);
-            if (wt_target_material_index_at(e->tg, p) >= 0)
+            if (wt__target_material_index_at(e->tg, p) >= 0)
                 inside = 1;
             else {
-                double d = wt_target_next_interface(e->tg, p, l->direction);
+                double d = wt__target_next_interface(e->tg, p, l->direction);
                 if (d < best) best = d;
             }
         }
@@ -841,7 +841,7 @@ static wt_status open_crossing(wt_traj *tr, int mat, double t, double depth, dou
 {
     if (mat < 0) return WT_OK;
     wt_traj_crossing c = {mat, t, t, depth, depth, speed, speed};
-    return wt_traj_push_crossing(tr, &c);
+    return wt__traj_push_crossing(tr, &c);
 }
 
 static void close_crossing(wt_traj *tr, int mat, double t, double depth, double speed)
@@ -869,7 +869,7 @@ static wt_status initial_state(engine *e, const wt_traj_rigid *body, const wt_tr
     e->dir = d;
     if (!(l->speed > 0) || !isfinite(l->speed)) return wt_error_set(err, WT_EINVAL, "/impact/velocity", "must be > 0");
     double R0[3][3];
-    wt_traj_initial_rotation(d, l->yaw, R0);
+    wt__traj_initial_rotation(d, l->yaw, R0);
     if (o->dof == 3 && (fabs(d.z) > 1e-12 || fabs(R0[2][2]) < 1 - 1e-12 || l->spin.x != 0 || l->spin.y != 0))
         return wt_error_set(err, WT_EINVAL, "/model/dof",
                             "3-DOF motion stays in the target x-y plane: direction must have z = 0 (and |y| < 0.9), "
@@ -960,11 +960,11 @@ static int flight_ended(solver *S, const flight *F, const wt_traj_opts *o, const
         double dy[NY];
         size_t emb;
         derivs(e, y, dy, NULL, NULL, &emb);
-        if (emb == 0 && !isfinite(wt_target_next_interface(e->tg, wt_v3(y[0], y[1], y[2]), wt_v3_unit(v)))) {
+        if (emb == 0 && !isfinite(wt__target_next_interface(e->tg, wt_v3(y[0], y[1], y[2]), wt_v3_unit(v)))) {
             /* out through a far face (target material behind, against the line of flight) or
              * back through the face it entered (a ricochet, whatever the direction) */
             wt_vec3 back = wt_v3_scale(e->dir, -1.0);
-            int behind = isfinite(wt_target_next_interface(e->tg, wt_v3(y[0], y[1], y[2]), back));
+            int behind = isfinite(wt__target_next_interface(e->tg, wt_v3(y[0], y[1], y[2]), back));
             out->outcome = behind ? WT_OUTCOME_PERFORATED : WT_OUTCOME_RICOCHET;
             out->exit_velocity = sp;
             return 1;
@@ -1031,13 +1031,13 @@ static wt_status write_samples(solver *S, const flight *F, const wt_traj_opts *o
         wt_traj_sample smp;
         make_sample(e, tj, ys, &smp);
         if (wt_v3_norm(smp.v) > 0.01 * F->speed0 && smp.yaw > max_yaw) max_yaw = smp.yaw;
-        if (wt_traj_push(out, &smp) != WT_OK) return WT_ENOMEM;
+        if (wt__traj_push(out, &smp) != WT_OK) return WT_ENOMEM;
     }
     for (size_t i = 0; i < S->n_hist; i++) {
         wt_traj_sample smp = {0};
         smp.v = wt_v3(S->hist[i].y[3], S->hist[i].y[4], S->hist[i].y[5]);
         quat_to_rot(S->hist[i].y + 9, smp.rot);
-        wt_traj_sample_set_yaw(&smp);
+        wt__traj_sample_set_yaw(&smp);
         if (wt_v3_norm(smp.v) > 0.01 * F->speed0 && smp.yaw > max_yaw) max_yaw = smp.yaw;
     }
     out->max_yaw = max_yaw;
@@ -1072,7 +1072,7 @@ static void write_summary(solver *S, const flight *F, wt_traj *out, wt_traj6d_st
     }
 }
 
-wt_status wt_traj6d_solve(const wt_traj_rigid *body, const wt_target *tg, const wt_retard_ref *ref,
+wt_status wt__traj6d_solve(const wt_traj_rigid *body, const wt_target *tg, const wt_retard_ref *ref,
                           const wt_material *ref_target, const wt_traj_opts *o, const wt_traj_launch *l, wt_traj *out,
                           wt_traj6d_stats *st, wt_progress *pg)
 {
@@ -1089,7 +1089,7 @@ wt_status wt_traj6d_solve(const wt_traj_rigid *body, const wt_target *tg, const 
     F.speed0 = l->speed;
     F.h = 1e-3 * S.e.r_max / l->speed;
     if ((s = stepper_alloc(&S, o, l->speed, F.ke0, err)) != WT_OK) goto done;
-    wt_traj_clear(out);
+    wt__traj_clear(out);
     out->model = o->dof == 1 ? "1dof" : o->dof == 3 ? "3dof" : "6dof";
     out->direction = S.e.dir;
     out->entry_point = l->point;

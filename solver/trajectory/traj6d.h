@@ -53,9 +53,9 @@
 
 typedef enum wt_area_law { WT_AREA_SEED, WT_AREA_SPHERE_CONSISTENT, WT_AREA_COUNT } wt_area_law;
 /* "seed", "sphere_consistent" (NULL-terminated, indexable by wt_area_law). */
-extern const char *const wt_area_law_names[];
+extern const char *const wt__area_law_names[];
 /* The per-term factors (k_a, k_b, k_g) of the law. */
-void wt_traj_area_factors(wt_area_law law, double k[3]);
+void wt__traj_area_factors(wt_area_law law, double k[3]);
 
 /* How the force is computed. */
 typedef enum wt_traj_force {
@@ -80,7 +80,7 @@ typedef struct wt_traj_rigid {
 } wt_traj_rigid;
 
 /* The rigid-body description of a body (els, key points and b itself borrowed). */
-void wt_traj_rigid_of_body(const wt_body *b, wt_traj_rigid *out);
+void wt__traj_rigid_of_body(const wt_body *b, wt_traj_rigid *out);
 
 #define WT_TRAJ_DEFAULT_V_EPS 1.0     /* m/s */
 #define WT_TRAJ_DEFAULT_AREA_LAW WT_AREA_SPHERE_CONSISTENT
@@ -106,10 +106,10 @@ typedef struct wt_traj_opts {
 
 /* Fills the documented defaults: dof 6, surface force, sphere-consistent law, viscosity scaling,
  * v_eps, rtol, max_time above, stop speed 0.1 m/s, 200 samples, smoothed interfaces. */
-void wt_traj_opts_default(wt_traj_opts *o);
+void wt__traj_opts_default(wt_traj_opts *o);
 
 /* The launch: the body flies along direction (unit, target frame) through point, at speed,
- * oriented by wt_traj_initial_rotation(direction, yaw), spinning at spin (body axes, rad/s). */
+ * oriented by wt__traj_initial_rotation(direction, yaw), spinning at spin (body axes, rad/s). */
 typedef struct wt_traj_launch {
     wt_vec3 point, direction, spin;
     double speed, yaw;
@@ -130,7 +130,7 @@ typedef struct wt_traj6d_stats {
  * Errors: WT_EINVAL (options, a 3-DOF launch out of the x-y plane, a body with no elements for the
  * surface law, a body that never meets the target), WT_ENOCONV (still moving at max_time),
  * WT_ESOLVER (the integrator failed), WT_ECANCELED, WT_ENOMEM; details in pg->err. */
-wt_status wt_traj6d_solve(const wt_traj_rigid *body, const wt_target *tg, const wt_retard_ref *ref,
+wt_status wt__traj6d_solve(const wt_traj_rigid *body, const wt_target *tg, const wt_retard_ref *ref,
                           const wt_material *ref_target, const wt_traj_opts *o, const wt_traj_launch *l, wt_traj *out,
                           wt_traj6d_stats *st, wt_progress *pg);
 
@@ -139,7 +139,7 @@ wt_status wt_traj6d_solve(const wt_traj_rigid *body, const wt_target *tg, const 
  * angular velocity w (body axes) and orientation rot (body -> target); *embedded (may be NULL)
  * receives the number of elements inside target material. For independent checks of the
  * integrand. Errors: WT_EINVAL, WT_ENOMEM. */
-wt_status wt_traj6d_resultant(const wt_traj_rigid *body, const wt_target *tg, const wt_retard_ref *ref,
+wt_status wt__traj6d_resultant(const wt_traj_rigid *body, const wt_target *tg, const wt_retard_ref *ref,
                               const wt_material *ref_target, const wt_traj_opts *o, wt_vec3 x, wt_vec3 v, wt_vec3 w,
                               const double rot[3][3], wt_vec3 *force, wt_vec3 *moment, size_t *embedded,
                               wt_error *err);

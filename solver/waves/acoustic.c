@@ -11,7 +11,7 @@
  * (A12) projected onto the modes: 2 zeta omega = nu~ k_mn^2)
  *     a_mn'' + nu~ k_mn^2 a_mn' + omega_mn^2 a_mn = -N_mn Q_m''(t),
  *     N_mn = (2/h) int_0^h psi_sm sin(k_zn z) dz (closed form).
- * Prescribed pressure: Q_m = amp beta_m f(t), integrated exactly (wt_osc_response, waves_history.c).
+ * Prescribed pressure: Q_m = amp beta_m f(t), integrated exactly (wt__osc_response, waves_history.c).
  * Prescribed acceleration (Eq. (3)-(5a)): the footprint is cut into n_rings equal rings, each
  * carrying an unknown uniform pressure q_k(t), piecewise linear on a grid of step dt. At every
  * step the rings' pressures are solved from dp/dz(r_cl, 0, t) = -rho a(t) at the ring centres
@@ -27,7 +27,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-void wt_acoustic_spec_default(wt_acoustic_spec *s)
+void wt__acoustic_spec_default(wt_acoustic_spec *s)
 {
     memset(s, 0, sizeof *s);
     double E = 3.1e8, nu = 0.48;
@@ -56,7 +56,7 @@ static double kz(const wt_acoustic_spec *s, int n) /* n = 1.. */
     return (s->back_free ? n : n - 0.5) * M_PI / s->h;
 }
 
-void wt_acoustic_freqs(const wt_acoustic_spec *s, double *out)
+void wt__acoustic_freqs(const wt_acoustic_spec *s, double *out)
 {
     for (int n = 1; n <= s->n_z; n++)
         for (int m = 1; m <= s->n_r; m++) {
@@ -97,8 +97,8 @@ static wt_status modal_pressure(const wt_acoustic_spec *s, const wt_waves_histor
     if (!y) return WT_ENOMEM;
     memset(out, 0, sizeof(double) * nst * nt);
     for (int i = 0; i < nt; i++) {
-        qv[i] = wt_waves_history_eval(h, t[i]);
-        qd[i] = wt_waves_history_slope(h, t[i]);
+        qv[i] = wt__waves_history_eval(h, t[i]);
+        qd[i] = wt__waves_history_slope(h, t[i]);
     }
     for (int m = 1; m <= NR; m++) {
         double k = gsl_sf_bessel_zero_J0(m) / s->r_d, beta = s->amp * beta_ring(s, k, 0.0, s->r_p);
@@ -110,7 +110,7 @@ static wt_status modal_pressure(const wt_acoustic_spec *s, const wt_waves_histor
             double q = kz(s, n), kk = sqrt(k * k + q * q), w = s->c_b * kk, zeta = s->visc * kk / (2 * s->c_b);
             double N = n_sd(s, k, q);
             /* a_mn = -N y'' with y'' + 2 zeta w y' + w^2 y = f: the response to -N f'' */
-            wt_status e = wt_osc_response_q(h, w, zeta, t, (size_t)nt, qv, qd, NULL, NULL, y, NULL);
+            wt_status e = wt__osc_response_q(h, w, zeta, t, (size_t)nt, qv, qd, NULL, NULL, y, NULL);
             if (e) {
                 free(y);
                 return e;
@@ -138,7 +138,7 @@ static wt_status modal_accel(const wt_acoustic_spec *s, const wt_waves_history *
     size_t NM = (size_t)NR * NZ;
     double dt = s->dt, tmax = t[nt - 1];
     long J = (long)ceil(tmax / dt - 1e-9) + 1;
-    if (fabs(wt_waves_history_eval(h, 0.0)) > 0) return WT_EINVAL; /* the acceleration must start from rest */
+    if (fabs(wt__waves_history_eval(h, 0.0)) > 0) return WT_EINVAL; /* the acceleration must start from rest */
     double *km = malloc(sizeof(double) * NR), *G = calloc(NR, sizeof(double)), *beta = malloc(sizeof(double) * NR * R);
     double *N = malloc(sizeof(double) * NM), *P11 = malloc(sizeof(double) * NM), *P12 = malloc(sizeof(double) * NM),
            *P21 = malloc(sizeof(double) * NM), *P22 = malloc(sizeof(double) * NM), *ad = calloc(NM, sizeof(double)),
@@ -169,7 +169,7 @@ static wt_status modal_accel(const wt_acoustic_spec *s, const wt_waves_history *
             N[i] = n_sd(s, k, q);
             kn[i] = q;
             wt_osc_step os; /* free motion over a step (the load enters as velocity jumps) */
-            wt_osc_step_init(&os, w, zeta, dt);
+            wt__osc_step_init(&os, w, zeta, dt);
             P11[i] = os.a11;
             P12[i] = os.a12;
             P21[i] = os.a21;
@@ -196,7 +196,7 @@ static wt_status modal_accel(const wt_acoustic_spec *s, const wt_waves_history *
     }
     for (int k2 = 0; k2 < nst; k2++) pg_hist[k2 * (J + 1)] = 0.0;
     for (long j = 1; j <= J; j++) {
-        double tj = j * dt, acc = s->amp * wt_waves_history_eval(h, tj);
+        double tj = j * dt, acc = s->amp * wt__waves_history_eval(h, tj);
         /* known part of a_d(t_j) and its contribution to dp/dz at the ring centres */
         for (int m = 0; m < NR; m++) {
             double sk = 0;
@@ -259,7 +259,7 @@ done:
     return st;
 }
 
-wt_status wt_acoustic_modal(const wt_acoustic_spec *s, const wt_waves_history *h, int nst, const double *r,
+wt_status wt__acoustic_modal(const wt_acoustic_spec *s, const wt_waves_history *h, int nst, const double *r,
                             const double *z, int nt, const double *t, double *out, wt_progress *pg)
 {
     if (!spec_ok(s) || nst < 1 || nt < 1 || !(t[0] >= 0)) return WT_EINVAL;

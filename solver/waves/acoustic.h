@@ -35,22 +35,22 @@ typedef struct wt_acoustic_spec {
 /* Fills the appendix J disk: gelatin of Eq. (18) (rho 930, c_b from E = 3.1e8 Pa, nu = 0.48),
  * h = 12.7 mm, r_d = 25.4 mm, r_p = 6.35 mm, rigid back, pressure load, 60 x 200 modes, 12 rings,
  * dt 0.02 us. */
-void wt_acoustic_spec_default(wt_acoustic_spec *s);
+void wt__acoustic_spec_default(wt_acoustic_spec *s);
 
 /* Eigenfrequencies omega_mn / 2 pi (Hz) of the modal solution, m = 1..n_r, n = 1..n_z: out[m-1 +
  * n_r (n-1)] (Eq. (9c)). */
-void wt_acoustic_freqs(const wt_acoustic_spec *s, double *out);
+void wt__acoustic_freqs(const wt_acoustic_spec *s, double *out);
 
 /* Pressure histories p(r_k, z_k, t_i) for nst stations and nt increasing times t >= 0 (out[k * nt + i],
  * Pa) by the modal method, the load factor f(t) being the history h (waves.h). WT_EINVAL for a bad spec, WT_ESOLVER when the influence system is
  * singular, WT_ENOMEM. pg may be NULL. */
-wt_status wt_acoustic_modal(const wt_acoustic_spec *s, const wt_waves_history *h, int nst, const double *r,
+wt_status wt__acoustic_modal(const wt_acoustic_spec *s, const wt_waves_history *h, int nst, const double *r,
                             const double *z, int nt, const double *t, double *out, wt_progress *pg);
 
 /* The same by the finite-difference scheme of Eq. (13)-(17) on n_r x n_z interior nodes with a
  * fixed-step fourth-order Runge-Kutta integrator (GSL odeiv2). *steps (may be NULL) receives the
  * number of steps. */
-wt_status wt_acoustic_fd(const wt_acoustic_spec *s, const wt_waves_history *h, int nst, const double *r,
+wt_status wt__acoustic_fd(const wt_acoustic_spec *s, const wt_waves_history *h, int nst, const double *r,
                          const double *z, int nt, const double *t, double *out, long *steps, wt_progress *pg);
 
 #endif

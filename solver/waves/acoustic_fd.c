@@ -37,7 +37,7 @@ static void lap(const fd_ctx *c, const double *p, double t, double *y, int deriv
     const wt_acoustic_spec *s = c->s;
     int nr = c->nr, nz = c->nz;
     double a3 = -2.0 * (1.0 / (c->dr * c->dr) + 1.0 / (c->dz * c->dz)), a4 = 1.0 / (c->dz * c->dz);
-    double fb = deriv ? wt_waves_history_slope(c->h, t) : wt_waves_history_eval(c->h, t);
+    double fb = deriv ? wt__waves_history_slope(c->h, t) : wt__waves_history_eval(c->h, t);
     for (int i = 0; i < nr; i++)
         for (int j = 0; j < nz; j++) {
             const double *pi = p + (size_t)i * nz;
@@ -98,7 +98,7 @@ static double interp(const fd_ctx *c, const double *p, double t, double r, doubl
     int i0 = (int)floor(u), j0 = (int)floor(v);
     if (i0 > nr) i0 = nr;
     if (j0 > nz) j0 = nz;
-    double wu = u - i0, wv = v - j0, val = 0, fb = wt_waves_history_eval(c->h, t);
+    double wu = u - i0, wv = v - j0, val = 0, fb = wt__waves_history_eval(c->h, t);
     for (int di = 0; di < 2; di++)
         for (int dj = 0; dj < 2; dj++) {
             int i = i0 + di, j = j0 + dj;
@@ -119,7 +119,7 @@ static double interp(const fd_ctx *c, const double *p, double t, double r, doubl
     return val;
 }
 
-wt_status wt_acoustic_fd(const wt_acoustic_spec *s, const wt_waves_history *h, int nst, const double *r,
+wt_status wt__acoustic_fd(const wt_acoustic_spec *s, const wt_waves_history *h, int nst, const double *r,
                          const double *z, int nt, const double *t, double *out, long *steps, wt_progress *pg)
 {
     if (!(s->rho > 0 && s->c_b > 0 && s->h > 0 && s->r_d > 0 && s->r_p > 0 && s->r_p <= s->r_d && s->visc >= 0) ||

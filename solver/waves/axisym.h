@@ -40,7 +40,7 @@ typedef struct wt_axisym_lame {
     double lambda, mu, rho; /* Pa, Pa, kg/m3 */
     double cd, cs;          /* dilatational and shear speed, m/s */
 } wt_axisym_lame;
-wt_status wt_axisym_lame_of(const wt_axisym_geom *g, wt_axisym_lame *out, wt_error *err);
+wt_status wt__axisym_lame_of(const wt_axisym_geom *g, wt_axisym_lame *out, wt_error *err);
 
 /* ---- Modal analysis (appendix F, Eq. B1-B4) ------------------------------------------------- */
 
@@ -50,14 +50,14 @@ wt_status wt_axisym_lame_of(const wt_axisym_geom *g, wt_axisym_lame *out, wt_err
  * (exponential scaling of I and K). Its zeros are the eigenfrequencies; it is continuous in
  * omega, so a sign change brackets a root. *rcond (may be NULL) receives the ratio of the
  * smallest to the largest singular value of the column-normalised matrix (near 0 at a root). */
-double wt_axisym_secular(const wt_axisym_geom *g, double kz, double omega, double *rcond);
+double wt__axisym_secular(const wt_axisym_geom *g, double kz, double omega, double *rcond);
 
 /* The lowest n eigenfrequencies (rad/s, ascending) of wave number kz > 0: a sign-change scan
  * on a grid uniform in the radial wave numbers (n_sub points per half wave across the wall),
  * Brent refinement, and a golden-section search at every local minimum of rcond without a sign
  * change, so that close pairs are split. mult[i] (may be NULL) is 2 for a double root listed
  * twice. n_sub <= 0 means 8. Errors: WT_EINVAL, WT_ENOCONV (scan exhausted), WT_ENOMEM. */
-wt_status wt_axisym_roots(const wt_axisym_geom *g, double kz, int n, int n_sub, double *omega,
+wt_status wt__axisym_roots(const wt_axisym_geom *g, double kz, int n, int n_sub, double *omega,
                           int *mult, wt_error *err);
 
 /* One eigen-dyad {omega_mj, Phi_mj}. */
@@ -75,25 +75,25 @@ typedef struct wt_axisym_modes wt_axisym_modes;
 
 /* Every mode with m = 1..n_axial, j = 1..n_radial, normalised to a unit RMS displacement over
  * the wall (int (u_bar^2 + w_bar^2) r dr = (r_outer^2 - r_inner^2) / 2) with u_bar(r_inner) >= 0.
- * n_sub as for wt_axisym_roots. The modal norm
+ * n_sub as for wt__axisym_roots. The modal norm
  * comes from the reciprocity identity rho N = -oint u.(d t / d omega^2) dA (exact, evaluated by
  * Richardson-extrapolated differences) or, within 1e-5 of a cut-off or for a double root, from
  * composite Gauss-Legendre quadrature. pg (may be NULL) sees progress and cancel. *out owned by
- * the caller (wt_axisym_modes_free). Errors as wt_axisym_roots, WT_ECANCELED. */
-wt_status wt_axisym_modes_create(const wt_axisym_geom *g, int n_axial, int n_radial, int n_sub,
+ * the caller (wt__axisym_modes_free). Errors as wt__axisym_roots, WT_ECANCELED. */
+wt_status wt__axisym_modes_create(const wt_axisym_geom *g, int n_axial, int n_radial, int n_sub,
                                  wt_axisym_modes **out, wt_progress *pg);
-void wt_axisym_modes_free(wt_axisym_modes *md);
-size_t wt_axisym_modes_count(const wt_axisym_modes *md);
+void wt__axisym_modes_free(wt_axisym_modes *md);
+size_t wt__axisym_modes_count(const wt_axisym_modes *md);
 /* Mode i (0 <= i < count), ordered by m then j; borrowed. */
-const wt_axisym_mode *wt_axisym_modes_get(const wt_axisym_modes *md, size_t i);
-const wt_axisym_geom *wt_axisym_modes_geom(const wt_axisym_modes *md);
+const wt_axisym_mode *wt__axisym_modes_get(const wt_axisym_modes *md, size_t i);
+const wt_axisym_geom *wt__axisym_modes_geom(const wt_axisym_modes *md);
 
 /* Radial functions of a mode at r (problem-1 convention):
  * out = {u_bar, w_bar, sigma_rr, sigma_tt, sigma_zz, tau_rz} (m and Pa per unit coefficient). */
-void wt_axisym_mode_radial(const wt_axisym_geom *g, const wt_axisym_mode *mo, double r, double out[6]);
+void wt__axisym_mode_radial(const wt_axisym_geom *g, const wt_axisym_mode *mo, double r, double out[6]);
 /* int (u_bar^2 + w_bar^2) r dr over the wall by composite Gauss-Legendre quadrature (m^4 per
  * unit coefficient squared); the independent check of the modal norm. */
-double wt_axisym_mode_radial_norm_quad(const wt_axisym_geom *g, const wt_axisym_mode *mo);
+double wt__axisym_mode_radial_norm_quad(const wt_axisym_geom *g, const wt_axisym_mode *mo);
 
 /* ---- Static solution (appendix E, Eq. A5-A9) ------------------------------------------------ */
 
@@ -101,14 +101,14 @@ double wt_axisym_mode_radial_norm_quad(const wt_axisym_geom *g, const wt_axisym_
  * Fourier amplitude of load is 1: problem 1 a unit pressure (sigma_rr(r_inner) = -1 sin kz),
  * problem 2 a unit axial traction (tau_rz(r_inner) = -1 sin kz); outer surface free, or fixed
  * (u = w = 0) with g->outer_fixed. */
-wt_status wt_axisym_static_coef(const wt_axisym_geom *g, double kz, wt_axisym_problem pb, double coef[4]);
-/* Radial functions of that static solution at r (problem-1 convention), as wt_axisym_mode_radial. */
-void wt_axisym_static_radial(const wt_axisym_geom *g, double kz, const double coef[4], double r, double out[6]);
+wt_status wt__axisym_static_coef(const wt_axisym_geom *g, double kz, wt_axisym_problem pb, double coef[4]);
+/* Radial functions of that static solution at r (problem-1 convention), as wt__axisym_mode_radial. */
+void wt__axisym_static_radial(const wt_axisym_geom *g, double kz, const double coef[4], double r, double out[6]);
 
 /* Static field at (r, z) of a unit load on the ring z1 <= z <= z2 of the inner surface (unit
  * pressure for problem 1, unit +z traction for problem 2), summed over m = 1..n_terms of (A3) /
  * (A10): out = {u, w, sigma_rr, sigma_tt, sigma_zz, tau_rz} (m, Pa per Pa of load). */
-wt_status wt_axisym_static_field(const wt_axisym_geom *g, wt_axisym_problem pb, double z1, double z2,
+wt_status wt__axisym_static_field(const wt_axisym_geom *g, wt_axisym_problem pb, double z1, double z2,
                                  int n_terms, double r, double z, double out[6]);
 
 /* ---- Transient solution (Eq. 2-21 to 2-26, appendix L Eq. 11) ------------------------------- */
@@ -219,19 +219,19 @@ typedef struct wt_axisym_result {
  * tractions are piecewise linear in time and re-solved at every step so that the modal solution
  * matches the prescribed displacement on every active ring (Eq. 2-26; see centre_collocation).
  * pg may be NULL.
- * *out owned by the caller (wt_axisym_result_free). Errors: WT_EINVAL / WT_ERANGE for a bad spec
+ * *out owned by the caller (wt__axisym_result_free). Errors: WT_EINVAL / WT_ERANGE for a bad spec
  * (message and field in pg->err), WT_ESOLVER, WT_ENOCONV, WT_ENOMEM, WT_ECANCELED. */
-wt_status wt_axisym_solve(const wt_axisym_spec *spec, wt_axisym_result **out, wt_progress *pg);
-void wt_axisym_result_free(wt_axisym_result *r);
+wt_status wt__axisym_solve(const wt_axisym_spec *spec, wt_axisym_result **out, wt_progress *pg);
+void wt__axisym_result_free(wt_axisym_result *r);
 
 /* Least-squares exponent b of peak ~ r^b through the points (r[i], |peak[i]|), i < n (n >= 2,
  * all positive); NaN when undefined. */
-double wt_axisym_falloff_exponent(size_t n, const double *r, const double *peak);
+double wt__axisym_falloff_exponent(size_t n, const double *r, const double *peak);
 
 /* Plane-strain (Lame) static sigma_rr(r_inner) for a prescribed u(r_inner) = u0 with a free outer
  * surface (appendix G, Eq. C8); generalized: the same with zero axial force instead of zero
  * axial strain. With a fixed outer surface (u(r_outer) = 0) the plane-strain value whatever
  * generalized says: w = 0 on r_outer keeps eps_zz = 0 in the middle of a long footprint. Pa. */
-double wt_axisym_lame_srr(const wt_axisym_geom *g, double u0, int generalized);
+double wt__axisym_lame_srr(const wt_axisym_geom *g, double u0, int generalized);
 
 #endif

@@ -32,7 +32,7 @@ struct wt_axisym_modes {
     wt_axisym_mode *mode;
 };
 
-wt_status wt_axisym_lame_of(const wt_axisym_geom *g, wt_axisym_lame *out, wt_error *err)
+wt_status wt__axisym_lame_of(const wt_axisym_geom *g, wt_axisym_lame *out, wt_error *err)
 {
     if (!(g->r_inner > 0) || !(g->r_outer > g->r_inner) || !isfinite(g->r_outer))
         return wt_error_set(err, WT_ERANGE, "", "need 0 < r_inner < r_outer (got %g, %g m)", g->r_inner,
@@ -94,10 +94,10 @@ static double secular(const sec_ctx *s, double omega, double *rcond)
     return det;
 }
 
-double wt_axisym_secular(const wt_axisym_geom *g, double kz, double omega, double *rcond)
+double wt__axisym_secular(const wt_axisym_geom *g, double kz, double omega, double *rcond)
 {
     sec_ctx s = {.g = g, .k = kz};
-    if (wt_axisym_lame_of(g, &s.L, NULL) != WT_OK) return NAN;
+    if (wt__axisym_lame_of(g, &s.L, NULL) != WT_OK) return NAN;
     return secular(&s, omega, rcond);
 }
 
@@ -215,11 +215,11 @@ static double next_on_grid(double w, double k, double c, double dq)
     return wn > w ? wn : w * (1 + 1e-12);
 }
 
-wt_status wt_axisym_roots(const wt_axisym_geom *g, double kz, int n, int n_sub, double *omega, int *mult,
+wt_status wt__axisym_roots(const wt_axisym_geom *g, double kz, int n, int n_sub, double *omega, int *mult,
                           wt_error *err)
 {
     sec_ctx s = {.g = g, .k = kz};
-    wt_status st = wt_axisym_lame_of(g, &s.L, err);
+    wt_status st = wt__axisym_lame_of(g, &s.L, err);
     if (st != WT_OK) return st;
     if (!(kz > 0) || !isfinite(kz) || n <= 0)
         return wt_error_set(err, WT_EINVAL, "", "need kz > 0 and n > 0 (got %g, %d)", kz, n);
@@ -292,10 +292,10 @@ wt_status wt_axisym_roots(const wt_axisym_geom *g, double kz, int n, int n_sub, 
 
 /* ---- mode shapes and norms ------------------------------------------------------------------- */
 
-void wt_axisym_mode_radial(const wt_axisym_geom *g, const wt_axisym_mode *mo, double r, double out[6])
+void wt__axisym_mode_radial(const wt_axisym_geom *g, const wt_axisym_mode *mo, double r, double out[6])
 {
     wt_axisym_lame L;
-    if (wt_axisym_lame_of(g, &L, NULL) != WT_OK) {
+    if (wt__axisym_lame_of(g, &L, NULL) != WT_OK) {
         for (int i = 0; i < 6; i++) out[i] = NAN;
         return;
     }
@@ -341,10 +341,10 @@ static double radial_norm_quad(const wt_axisym_geom *g, const wt_axisym_lame *L,
     return sum;
 }
 
-double wt_axisym_mode_radial_norm_quad(const wt_axisym_geom *g, const wt_axisym_mode *mo)
+double wt__axisym_mode_radial_norm_quad(const wt_axisym_geom *g, const wt_axisym_mode *mo)
 {
     wt_axisym_lame L;
-    if (wt_axisym_lame_of(g, &L, NULL) != WT_OK) return NAN;
+    if (wt__axisym_lame_of(g, &L, NULL) != WT_OK) return NAN;
     return radial_norm_quad(g, &L, mo->kz, mo->omega * mo->omega, mo->coef, mo->coef);
 }
 
@@ -435,13 +435,13 @@ static void null_vectors(const wt_axisym_geom *g, const wt_axisym_lame *L, doubl
         for (int j = 0; j < 4; j++) coef[a][j] = v[4 * j + (3 - a)] / nrm[j];
 }
 
-wt_status wt_axisym_modes_create(const wt_axisym_geom *g, int n_axial, int n_radial, int n_sub,
+wt_status wt__axisym_modes_create(const wt_axisym_geom *g, int n_axial, int n_radial, int n_sub,
                                  wt_axisym_modes **out, wt_progress *pg)
 {
     *out = NULL;
     wt_error *err = wt_progress_error(pg);
     wt_axisym_lame L;
-    wt_status st = wt_axisym_lame_of(g, &L, err);
+    wt_status st = wt__axisym_lame_of(g, &L, err);
     if (st != WT_OK) return st;
     if (n_axial < 1 || n_radial < 1 || n_axial > 100000 || n_radial > 100000 ||
         (size_t)n_axial * (size_t)n_radial > 10000000u)
@@ -454,7 +454,7 @@ wt_status wt_axisym_modes_create(const wt_axisym_geom *g, int n_axial, int n_rad
     if (!md || !om || !mu || !md->mode) {
         free(om);
         free(mu);
-        wt_axisym_modes_free(md);
+        wt__axisym_modes_free(md);
         return wt_error_set(err, WT_ENOMEM, "", "out of memory for %d x %d modes", n_axial, n_radial);
     }
     md->geom = *g;
@@ -463,7 +463,7 @@ wt_status wt_axisym_modes_create(const wt_axisym_geom *g, int n_axial, int n_rad
     for (int m = 1; m <= n_axial && st == WT_OK; m++) {
         if ((st = wt_progress_check(pg)) != WT_OK) break;
         double k = m * M_PI / g->length;
-        if ((st = wt_axisym_roots(g, k, n_radial, n_sub, om, mu, err)) != WT_OK) break;
+        if ((st = wt__axisym_roots(g, k, n_radial, n_sub, om, mu, err)) != WT_OK) break;
         for (int j = 0; j < n_radial; j++) {
             wt_axisym_mode *mo = &md->mode[md->n];
             mo->m = m;
@@ -508,14 +508,14 @@ wt_status wt_axisym_modes_create(const wt_axisym_geom *g, int n_axial, int n_rad
     free(om);
     free(mu);
     if (st != WT_OK) {
-        wt_axisym_modes_free(md);
+        wt__axisym_modes_free(md);
         return st;
     }
     /* sign convention, boundary values and the volume norm N = pi l int (u^2 + w^2) r dr */
     for (size_t i = 0; i < md->n; i++) {
         wt_axisym_mode *mo = &md->mode[i];
         double f[6];
-        wt_axisym_mode_radial(g, mo, g->r_inner, f);
+        wt__axisym_mode_radial(g, mo, g->r_inner, f);
         if (f[0] < 0 || (f[0] == 0 && f[1] < 0)) {
             for (int a = 0; a < 4; a++) mo->coef[a] = -mo->coef[a];
             f[0] = -f[0];
@@ -530,18 +530,18 @@ wt_status wt_axisym_modes_create(const wt_axisym_geom *g, int n_axial, int n_rad
     return WT_OK;
 }
 
-void wt_axisym_modes_free(wt_axisym_modes *md)
+void wt__axisym_modes_free(wt_axisym_modes *md)
 {
     if (!md) return;
     free(md->mode);
     free(md);
 }
 
-size_t wt_axisym_modes_count(const wt_axisym_modes *md) { return md ? md->n : 0; }
+size_t wt__axisym_modes_count(const wt_axisym_modes *md) { return md ? md->n : 0; }
 
-const wt_axisym_mode *wt_axisym_modes_get(const wt_axisym_modes *md, size_t i)
+const wt_axisym_mode *wt__axisym_modes_get(const wt_axisym_modes *md, size_t i)
 {
     return md && i < md->n ? &md->mode[i] : NULL;
 }
 
-const wt_axisym_geom *wt_axisym_modes_geom(const wt_axisym_modes *md) { return md ? &md->geom : NULL; }
+const wt_axisym_geom *wt__axisym_modes_geom(const wt_axisym_modes *md) { return md ? &md->geom : NULL; }

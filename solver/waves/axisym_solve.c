@@ -99,7 +99,7 @@ typedef struct work {
 
 static void work_free(work *w)
 {
-    wt_axisym_modes_free(w->modes);
+    wt__axisym_modes_free(w->modes);
     free(w->sm); free(w->osc); free(w->lag3);
     free(w->y); free(w->yd); free(w->z3); free(w->Z4);
     free(w->g0); free(w->g1); free(w->a); free(w->b); free(w->z4); free(w->hw);
@@ -109,7 +109,7 @@ static void work_free(work *w)
     free(w->target); free(w->active); free(w->prof_int); free(w->udrive); free(w->touched);
 }
 
-void wt_axisym_result_free(wt_axisym_result *r)
+void wt__axisym_result_free(wt_axisym_result *r)
 {
     if (!r) return;
     free(r->t); free(r->u); free(r->w); free(r->srr); free(r->stt); free(r->szz); free(r->trz); free(r->p);
@@ -131,7 +131,7 @@ static void zfun(wt_axisym_problem pb, double k, double z, double f[NQ])
 
 static wt_status check_spec(const wt_axisym_spec *s, wt_axisym_lame *L, wt_error *err)
 {
-    wt_status st = wt_axisym_lame_of(&s->geom, L, err);
+    wt_status st = wt__axisym_lame_of(&s->geom, L, err);
     if (st != WT_OK) return st;
     const wt_axisym_geom *g = &s->geom;
     if (s->problem != WT_AXISYM_RADIAL && s->problem != WT_AXISYM_AXIAL)
@@ -228,9 +228,9 @@ static wt_status setup(work *w, wt_axisym_result *res, wt_progress *pg)
         w->zc[k] = 0.5 * (w->z1[k] + w->z2[k]);
         w->delay[k] = (!sp->track && sp->v_p > 0) ? w->zc[k] / sp->v_p : 0.0;
     }
-    wt_status st = wt_axisym_modes_create(g, sp->n_axial, sp->n_radial, sp->n_sub, &w->modes, pg);
+    wt_status st = wt__axisym_modes_create(g, sp->n_axial, sp->n_radial, sp->n_sub, &w->modes, pg);
     if (st != WT_OK) return st;
-    nm = w->nm = wt_axisym_modes_count(w->modes);
+    nm = w->nm = wt__axisym_modes_count(w->modes);
     ALLOC(w->sm, nm); ALLOC(w->osc, nm); ALLOC(w->lag3, nm);
     ALLOC(w->y, nm); ALLOC(w->yd, nm); ALLOC(w->z3, nm); ALLOC(w->Z4, nr);
     ALLOC(w->g0, nm); ALLOC(w->g1, nm); ALLOC(w->a, nm); ALLOC(w->b, nm); ALLOC(w->z4, nm); ALLOC(w->hw, nr);
@@ -252,18 +252,18 @@ static wt_status setup(work *w, wt_axisym_result *res, wt_progress *pg)
     if (w->exact) { /* h = beta^-1 P = (te/ts) P + ((ts - te)/ts^2) (e^(-t/ts) * P) */
         w->creep_a = sp->tau_epsilon / sp->tau_sigma;
         w->creep_b = (sp->tau_sigma - sp->tau_epsilon) / (sp->tau_sigma * sp->tau_sigma);
-        wt_lag_step_init(&w->lag4, -1.0 / sp->tau_sigma, sp->dt);
+        wt__lag_step_init(&w->lag4, -1.0 / sp->tau_sigma, sp->dt);
     }
     for (size_t i = 0; i < nm; i++) {
-        const wt_axisym_mode *mo = wt_axisym_modes_get(w->modes, i);
+        const wt_axisym_mode *mo = wt__axisym_modes_get(w->modes, i);
         double k = mo->kz;
-        if ((st = wt_sls_traction_mode(mo->omega, &mat, &w->sm[i])) != WT_OK)
+        if ((st = wt__sls_traction_mode(mo->omega, &mat, &w->sm[i])) != WT_OK)
             return wt_error_set(err, st, "/waves/material/viscoelastic",
                                 "mode m=%d j=%d (%.6g Hz): no %s modal equation for this standard linear solid", mo->m, mo->j,
                                 mo->omega / (2 * M_PI), st == WT_EUNSUPPORTED ? "damped (it is over-damped)" : "exact");
         const wt_sls_mode *q = &w->sm[i];
-        wt_osc_step_init(&w->osc[i], q->omega, q->zeta, sp->dt);
-        if (w->exact) wt_lag_step_init(&w->lag3[i], q->s3, sp->dt);
+        wt__osc_step_init(&w->osc[i], q->omega, q->zeta, sp->dt);
+        if (w->exact) wt__lag_step_init(&w->lag3[i], q->s3, sp->dt);
         /* the frequency of the damped oscillation, omega_R = omega sqrt(1 - zeta^2) */
         res->freq_hz[i] = q->omega * sqrt(1.0 - q->zeta * q->zeta) / (2 * M_PI);
         res->zeta[i] = q->zeta;
@@ -278,7 +278,7 @@ static wt_status setup(work *w, wt_axisym_result *res, wt_progress *pg)
         }
         double f[NQ], zf[NQ];
         for (size_t s = 0; s < ns; s++) {
-            wt_axisym_mode_radial(g, mo, sp->st_r[s], f);
+            wt__axisym_mode_radial(g, mo, sp->st_r[s], f);
             zfun(w->pb, k, sp->st_z[s], zf);
             for (int c = 0; c < NQ; c++) w->PS[(s * NQ + c) * nm + i] = f[c] * zf[c];
         }
@@ -298,10 +298,10 @@ static wt_status setup(work *w, wt_axisym_result *res, wt_progress *pg)
         res->map_nz = mnz;
         /* p(r, z) = sum_m Z_m(z) sum_j a_mj P_mj(r): radial and axial factors kept apart */
         for (size_t i = 0; i < nm; i++) {
-            const wt_axisym_mode *mo = wt_axisym_modes_get(w->modes, i);
+            const wt_axisym_mode *mo = wt__axisym_modes_get(w->modes, i);
             for (int ir = 0; ir < mnr; ir++) {
                 double f[NQ];
-                wt_axisym_mode_radial(g, mo, res->map_r[ir], f);
+                wt__axisym_mode_radial(g, mo, res->map_r[ir], f);
                 w->PM[(size_t)ir * nm + i] = -(f[2] + f[3] + f[4]) / 3.0;
             }
         }
@@ -318,16 +318,16 @@ static wt_status setup(work *w, wt_axisym_result *res, wt_progress *pg)
     for (int m = 1; m <= nst; m++) {
         if ((m & 63) == 0 && (st = wt_progress_check(pg)) != WT_OK) return st;
         double k = m * M_PI / g->length, coef[4], f[NQ], zf[NQ];
-        if ((st = wt_axisym_static_coef(g, k, w->pb, coef)) != WT_OK)
+        if ((st = wt__axisym_static_coef(g, k, w->pb, coef)) != WT_OK)
             return wt_error_set(err, st, "", "static solution failed for m = %d", m);
-        wt_axisym_static_radial(g, k, coef, ri, f);
+        wt__axisym_static_radial(g, k, coef, ri, f);
         double dr = radial ? f[0] : -f[1]; /* drive component at r_inner (times sin kz) */
         for (size_t kr = 0; kr < nr; kr++) {
             double fk = 2 * (cos(k * w->z1[kr]) - cos(k * w->z2[kr])) / (k * g->length);
             for (size_t l = 0; l < nr; l++) w->US[l * nr + kr] += fk * dr * ring_sample(w, l, k);
         }
         for (size_t s = 0; s < ns; s++) {
-            wt_axisym_static_radial(g, k, coef, sp->st_r[s], f);
+            wt__axisym_static_radial(g, k, coef, sp->st_r[s], f);
             zfun(w->pb, k, sp->st_z[s], zf);
             for (size_t kr = 0; kr < nr; kr++) {
                 double fk = 2 * (cos(k * w->z1[kr]) - cos(k * w->z2[kr])) / (k * g->length);
@@ -335,7 +335,7 @@ static wt_status setup(work *w, wt_axisym_result *res, wt_progress *pg)
             }
         }
         for (int ir = 0; ir < mnr && npts; ir++) {
-            wt_axisym_static_radial(g, k, coef, res->map_r[ir], f);
+            wt__axisym_static_radial(g, k, coef, res->map_r[ir], f);
             double pr = -(f[2] + f[3] + f[4]) / 3.0;
             for (int iz = 0; iz < mnz; iz++) {
                 zfun(w->pb, k, res->map_z[iz], zf);
@@ -371,7 +371,7 @@ static void advance(work *w, double h, const double *g0, const double *g1, const
         wt_osc_step tmp;
         const wt_osc_step *os = &w->osc[i];
         if (!standard) {
-            wt_osc_step_init(&tmp, q->omega, q->zeta, h);
+            wt__osc_step_init(&tmp, q->omega, q->zeta, h);
             os = &tmp;
         }
         wt_osc_step_apply(os, g0[i], g1[i], &w->y[i], &w->yd[i]);
@@ -379,7 +379,7 @@ static void advance(work *w, double h, const double *g0, const double *g1, const
             wt_lag_step lt;
             const wt_lag_step *ls = &w->lag3[i];
             if (!standard) {
-                wt_lag_step_init(&lt, q->s3, h);
+                wt__lag_step_init(&lt, q->s3, h);
                 ls = &lt;
             }
             wt_lag_step_apply(ls, g0[i], g1[i], &w->z3[i]);
@@ -389,7 +389,7 @@ static void advance(work *w, double h, const double *g0, const double *g1, const
         wt_lag_step lt;
         const wt_lag_step *ls = &w->lag4;
         if (!standard) {
-            wt_lag_step_init(&lt, -1.0 / w->sp->tau_sigma, h);
+            wt__lag_step_init(&lt, -1.0 / w->sp->tau_sigma, h);
             ls = &lt;
         }
         for (size_t k = 0; k < w->nr; k++) wt_lag_step_apply(ls, P0[k], P1[k], &w->Z4[k]);
@@ -423,7 +423,7 @@ static void coordinates(work *w, const double *P, const double *g)
 /* ring loads of a traction drive at time t (H_LEFT, H_RIGHT or H_INSTANT) */
 static void traction_loads(const work *w, double t, int side, double *P)
 {
-    for (size_t k = 0; k < w->nr; k++) P[k] = w->sp->amplitude * wt_waves_history_limit(&w->h, t - w->delay[k], side);
+    for (size_t k = 0; k < w->nr; k++) P[k] = w->sp->amplitude * wt__waves_history_limit(&w->h, t - w->delay[k], side);
 }
 
 /* int_0^zeta of the track's body profile, extended by 0 ahead of the tip and by its last radius
@@ -474,7 +474,7 @@ static void displacement_targets(work *w, double t, double *target, int *active,
         } else {
             double tau = t - w->delay[k];
             active[k] = sp->v_p > 0 ? tau >= 0 : 1;
-            double v = sp->history_is_velocity ? wt_waves_history_integral(&w->h, 1, tau) : wt_waves_history_eval(&w->h, tau);
+            double v = sp->history_is_velocity ? wt__waves_history_integral(&w->h, 1, tau) : wt__waves_history_eval(&w->h, tau);
             target[k] = active[k] ? sp->amplitude * v : 0.0;
         }
     }
@@ -832,7 +832,7 @@ done:
     return st;
 }
 
-wt_status wt_axisym_solve(const wt_axisym_spec *spec, wt_axisym_result **out, wt_progress *pg)
+wt_status wt__axisym_solve(const wt_axisym_spec *spec, wt_axisym_result **out, wt_progress *pg)
 {
     *out = NULL;
     wt_error *err = wt_progress_error(pg);
@@ -905,14 +905,14 @@ wt_status wt_axisym_solve(const wt_axisym_spec *spec, wt_axisym_result **out, wt
     }
     work_free(&w);
     if (st != WT_OK) {
-        wt_axisym_result_free(res);
+        wt__axisym_result_free(res);
         return st;
     }
     *out = res;
     return WT_OK;
 }
 
-double wt_axisym_falloff_exponent(size_t n, const double *r, const double *peak)
+double wt__axisym_falloff_exponent(size_t n, const double *r, const double *peak)
 {
     if (n < 2) return NAN;
     double sx = 0, sy = 0, sxx = 0, sxy = 0;

@@ -14,10 +14,10 @@
 #include <gsl/gsl_linalg.h>
 #include <math.h>
 
-wt_status wt_axisym_static_coef(const wt_axisym_geom *g, double kz, wt_axisym_problem pb, double coef[4])
+wt_status wt__axisym_static_coef(const wt_axisym_geom *g, double kz, wt_axisym_problem pb, double coef[4])
 {
     wt_axisym_lame L;
-    wt_status st = wt_axisym_lame_of(g, &L, NULL);
+    wt_status st = wt__axisym_lame_of(g, &L, NULL);
     if (st != WT_OK) return st;
     if (!(kz > 0) || !isfinite(kz) || (pb != WT_AXISYM_RADIAL && pb != WT_AXISYM_AXIAL)) return WT_EINVAL;
     double m[4][4];
@@ -44,10 +44,10 @@ wt_status wt_axisym_static_coef(const wt_axisym_geom *g, double kz, wt_axisym_pr
     return WT_OK;
 }
 
-void wt_axisym_static_radial(const wt_axisym_geom *g, double kz, const double coef[4], double r, double out[6])
+void wt__axisym_static_radial(const wt_axisym_geom *g, double kz, const double coef[4], double r, double out[6])
 {
     wt_axisym_lame L;
-    if (wt_axisym_lame_of(g, &L, NULL) != WT_OK) {
+    if (wt__axisym_lame_of(g, &L, NULL) != WT_OK) {
         for (int i = 0; i < 6; i++) out[i] = NAN;
         return;
     }
@@ -56,16 +56,16 @@ void wt_axisym_static_radial(const wt_axisym_geom *g, double kz, const double co
     wt__axi_combine(&L, kz, r, c, coef, out);
 }
 
-wt_status wt_axisym_static_field(const wt_axisym_geom *g, wt_axisym_problem pb, double z1, double z2,
+wt_status wt__axisym_static_field(const wt_axisym_geom *g, wt_axisym_problem pb, double z1, double z2,
                                  int n_terms, double r, double z, double out[6])
 {
     for (int i = 0; i < 6; i++) out[i] = 0;
     if (n_terms < 1 || !(z2 > z1) || !(r >= g->r_inner && r <= g->r_outer)) return WT_EINVAL;
     for (int m = 1; m <= n_terms; m++) {
         double k = m * M_PI / g->length, coef[4], f[6];
-        wt_status st = wt_axisym_static_coef(g, k, pb, coef);
+        wt_status st = wt__axisym_static_coef(g, k, pb, coef);
         if (st != WT_OK) return st;
-        wt_axisym_static_radial(g, k, coef, r, f);
+        wt__axisym_static_radial(g, k, coef, r, f);
         double fm = 2 * (cos(k * z1) - cos(k * z2)) / (k * g->length);
         double s = sin(k * z), c = cos(k * z);
         if (pb == WT_AXISYM_RADIAL) {
@@ -87,10 +87,10 @@ wt_status wt_axisym_static_field(const wt_axisym_geom *g, wt_axisym_problem pb, 
     return WT_OK;
 }
 
-double wt_axisym_lame_srr(const wt_axisym_geom *g, double u0, int generalized)
+double wt__axisym_lame_srr(const wt_axisym_geom *g, double u0, int generalized)
 {
     wt_axisym_lame L;
-    if (wt_axisym_lame_of(g, &L, NULL) != WT_OK) return NAN;
+    if (wt__axisym_lame_of(g, &L, NULL) != WT_OK) return NAN;
     const double la = L.lambda, mu = L.mu, ri = g->r_inner, ro = g->r_outer;
     /* u = A r + B / r. Plane strain (C8): sigma_rr = 2 (la + mu) A - 2 mu B / r^2. Zero axial
      * force: eps_zz = -2 la A / (la + 2 mu) makes sigma_zz = 0 everywhere, and sigma_rr =

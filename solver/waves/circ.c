@@ -28,7 +28,7 @@
  *
  * Transient (Eq. (19)-(23)): u = u_s f(t) + sum_i c_i(t) Phi_ci with
  * c_i'' + omega_ci^2 c_i = -(N_si/N_ii) f''(t), integrated exactly for the piecewise-linear f
- * by the modal oscillator of waves_history.c (wt_osc_response_q).
+ * by the modal oscillator of waves_history.c (wt__osc_response_q).
  *
  * Stresses: from the constitutive law (2a) with the local modulus. With nu = 0.48, lambda/mu = 24
  * magnifies any error of the truncated expansion's volumetric strain in sigma_tt, so at the bore
@@ -240,20 +240,20 @@ static wt_status axisym_model(double r_in, double r_out, double E, double rho, d
 {
     wt_radial_layer_def layer = {r_out, E, rho, nu};
     wt_radial_def d = {WT_RADIAL_PLANE_STRAIN, WT_INNER_TRACTION, WT_OUTER_FREE, r_in, 1, &layer, 0.0};
-    wt_status st = wt_radial_create(&d, out, NULL);
+    wt_status st = wt__radial_create(&d, out, NULL);
     for (int m = 0; st == WT_OK && m < count;) {
         m = m + 16 < count ? m + 16 : count;
-        st = wt_radial_solve_modes(*out, (size_t)m);
+        st = wt__radial_solve_modes(*out, (size_t)m);
         if (st == WT_OK) st = wt_progress_check(pg);
     }
     if (st != WT_OK) {
-        wt_radial_free(*out);
+        wt__radial_free(*out);
         *out = NULL;
     }
     return st == WT_ENOMEM || st == WT_ECANCELED ? st : st == WT_OK ? WT_OK : WT_ESOLVER;
 }
 
-wt_status wt_circ_homog_freqs(int n, double r_in, double r_out, double c_s, double beta, int count,
+wt_status wt__circ_homog_freqs(int n, double r_in, double r_out, double c_s, double beta, int count,
                               double *omega)
 {
     if (n < 0 || count < 1 || !(r_in > 0) || !(r_out > r_in) || !(c_s > 0) || !(beta > -1)) return WT_EINVAL;
@@ -262,8 +262,8 @@ wt_status wt_circ_homog_freqs(int n, double r_in, double r_out, double c_s, doub
     double mu = c_s * c_s, lam = beta * mu; /* unit density */
     wt_radial *rad = NULL;
     wt_status st = axisym_model(r_in, r_out, mu * (3 * lam + 2 * mu) / (lam + mu), 1.0, lam / (2 * (lam + mu)), count, &rad, NULL);
-    for (int i = 0; st == WT_OK && i < count; i++) omega[i] = wt_radial_omega(rad, (size_t)i);
-    wt_radial_free(rad);
+    for (int i = 0; st == WT_OK && i < count; i++) omega[i] = wt__radial_omega(rad, (size_t)i);
+    wt__radial_free(rad);
     return st;
 }
 
@@ -337,7 +337,7 @@ static int tf_eval(const wt_circ *c, const tfun *t, double r, double f[4])
     switch (t->kind) {
     case TF_MODE:
         if (t->n == 0) { /* u = phi(r), v = 0 */
-            wt_radial_mode(c->rad, (size_t)(t->m - 1), r, &f[0], &f[1]);
+            wt__radial_mode(c->rad, (size_t)(t->m - 1), r, &f[0], &f[1]);
             break;
         }
         for (int j = 0; j < 4; j++) {
@@ -414,7 +414,7 @@ static int enrich_build(const wt_circ *c, int n, tfun *t)
     return st;
 }
 
-void wt_circ_spec_default(wt_circ_spec *s)
+void wt__circ_spec_default(wt_circ_spec *s)
 {
     memset(s, 0, sizeof *s);
     s->E = 3.1e8;
@@ -429,7 +429,7 @@ void wt_circ_spec_default(wt_circ_spec *s)
     s->enrich = 1;
 }
 
-void wt_circ_free(wt_circ *c)
+void wt__circ_free(wt_circ *c)
 {
     if (!c) return;
     free(c->f);
@@ -443,11 +443,11 @@ void wt_circ_free(wt_circ *c)
     free(c->evec);
     free(c->q);
     free(c->fh);
-    wt_radial_free(c->rad);
+    wt__radial_free(c->rad);
     free(c);
 }
 
-const double *wt_circ_mode_freqs(const wt_circ *c, int harm, int *count)
+const double *wt__circ_mode_freqs(const wt_circ *c, int harm, int *count)
 {
     if (harm < 0 || harm >= c->s.n_harm) {
         *count = 0;
@@ -457,7 +457,7 @@ const double *wt_circ_mode_freqs(const wt_circ *c, int harm, int *count)
     return c->fh + (size_t)harm * c->s.n_radial;
 }
 
-const double *wt_circ_coupled_freqs(const wt_circ *c, int *count)
+const double *wt__circ_coupled_freqs(const wt_circ *c, int *count)
 {
     *count = c->nd;
     return c->fc;
@@ -493,7 +493,7 @@ static wt_status trial_functions(wt_circ *c, wt_progress *pg, wt_error *err)
         if (n == 1) c->f[nf++] = (tfun){.kind = TF_RIGID, .harm = h, .n = 1, .m = 0, .scale = 1};
         if (n == 0) {
             st = axisym_model(s->r_inner, s->r_outer, s->E, s->rho, s->nu, NR, &c->rad, pg);
-            for (int m = 0; st == WT_OK && m < NR; m++) om[m] = wt_radial_omega(c->rad, (size_t)m);
+            for (int m = 0; st == WT_OK && m < NR; m++) om[m] = wt__radial_omega(c->rad, (size_t)m);
         } else
             st = find_modes(n, s->r_inner, s->r_outer, c->ce, c->cs, c->beta, NR, om, cf, pg);
         if (st) {
@@ -785,7 +785,7 @@ static wt_status build(wt_circ *c, wt_progress *pg, wt_error *err)
     return st;
 }
 
-wt_status wt_circ_create(const wt_circ_spec *s, wt_circ **out, wt_progress *pg, wt_error *err)
+wt_status wt__circ_create(const wt_circ_spec *s, wt_circ **out, wt_progress *pg, wt_error *err)
 {
     *out = NULL;
     if (!(s->E > 0) || !(s->rho > 0) || !(s->nu > -1 && s->nu < 0.5) || !(s->r_inner > 0) || !(s->r_outer > s->r_inner))
@@ -813,7 +813,7 @@ wt_status wt_circ_create(const wt_circ_spec *s, wt_circ **out, wt_progress *pg, 
     c->cs = sqrt(c->mu / s->rho);
     wt_status st = build(c, pg, err);
     if (st) {
-        wt_circ_free(c);
+        wt__circ_free(c);
         return st;
     }
     *out = c;
@@ -836,7 +836,7 @@ static void fields(const wt_circ *c, const tfun *t, double r, double th, double 
     o[6] = w * c->s.E / (1 - nu * nu) * ett;
 }
 
-void wt_circ_static(const wt_circ *c, double r, double theta, double out[WT_CIRC_NF])
+void wt__circ_static(const wt_circ *c, double r, double theta, double out[WT_CIRC_NF])
 {
     double o[WT_CIRC_NF];
     memset(out, 0, sizeof(double) * WT_CIRC_NF);
@@ -848,7 +848,7 @@ void wt_circ_static(const wt_circ *c, double r, double theta, double out[WT_CIRC
     out[6] += -c->s.p0 * c->s.nu / (1 - c->s.nu);
 }
 
-wt_status wt_circ_history(const wt_circ *c, const wt_waves_history *h, double r, double theta, const double *t,
+wt_status wt__circ_history(const wt_circ *c, const wt_waves_history *h, double r, double theta, const double *t,
                           int nt, double *out[WT_CIRC_NF])
 {
     int nd = c->nd;
@@ -862,7 +862,7 @@ wt_status wt_circ_history(const wt_circ *c, const wt_waves_history *h, double r,
         free(qv);
         return WT_ENOMEM;
     }
-    wt_circ_static(c, r, theta, st);
+    wt__circ_static(c, r, theta, st);
     for (int k = 0; k < nd; k++) fields(c, &c->f[c->dyn[k]], r, theta, fd + (size_t)k * WT_CIRC_NF);
     for (int i = 0; i < nd; i++)
         for (int k = 0; k < nd; k++) {
@@ -870,14 +870,14 @@ wt_status wt_circ_history(const wt_circ *c, const wt_waves_history *h, double r,
             for (int m = 0; m < WT_CIRC_NF; m++) phi[(size_t)i * WT_CIRC_NF + m] += a * fd[(size_t)k * WT_CIRC_NF + m];
         }
     for (int it = 0; it < nt; it++) {
-        qv[it] = wt_waves_history_eval(h, t[it]);
-        qd[it] = wt_waves_history_slope(h, t[it]);
+        qv[it] = wt__waves_history_eval(h, t[it]);
+        qd[it] = wt__waves_history_slope(h, t[it]);
         for (int m = 0; m < WT_CIRC_NF; m++) out[m][it] = st[m] * qv[it];
     }
     wt_status rc = WT_OK;
     /* c_i = -q_i y'' with y'' + w_i^2 y = f: the response to f'' of Eq. (23) */
     for (int i = 0; i < nd && rc == WT_OK; i++) {
-        rc = wt_osc_response_q(h, c->wc[i], 0.0, t, (size_t)nt, qv, qd, NULL, NULL, ydd, NULL);
+        rc = wt__osc_response_q(h, c->wc[i], 0.0, t, (size_t)nt, qv, qd, NULL, NULL, ydd, NULL);
         for (int it = 0; rc == WT_OK && it < nt; it++) {
             double ci = -c->q[i] * ydd[it];
             for (int m = 0; m < WT_CIRC_NF; m++) out[m][it] += ci * phi[(size_t)i * WT_CIRC_NF + m];

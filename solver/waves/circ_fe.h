@@ -14,13 +14,13 @@
 #include "waves.h"
 
 /* The sector's half-width pi / g (rad) for the spec's modulation (a homogeneous cylinder: pi / 4). */
-double wt_circ_fe_sector(const wt_waves_spec *s);
+double wt__circ_fe_sector(const wt_waves_spec *s);
 
 /* The WT_CIRC_NF histories (u, v, sigma_rr, sigma_tt, sigma_zz, tau_rt, sigma_tt_bc, as
- * wt_circ_history) of every station of s at the n_t times t on a mesh of n_radial x n_sector
+ * wt__circ_history) of every station of s at the n_t times t on a mesh of n_radial x n_sector
  * elements (radial sizes graded 1:3 from the bore): out[(k * WT_CIRC_NF + m) * n_t + i].
  * *steps (may be NULL) receives the time steps taken. WT_EINVAL (mesh), WT_ENOMEM, WT_ECANCELED. */
-wt_status wt_circ_fe_histories(const wt_waves_spec *s, int n_radial, int n_sector, const double *t, size_t n_t,
+wt_status wt__circ_fe_histories(const wt_waves_spec *s, int n_radial, int n_sector, const double *t, size_t n_t,
                                double *out, long *steps, wt_progress *pg);
 
 #endif

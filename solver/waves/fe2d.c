@@ -39,14 +39,14 @@ static void shp1(double x, double n[3], double d[3])
     d[2] = x + 0.5;
 }
 
-int wt_fe2d_ndof(const wt_fe2d *f) { return f->ndof; }
-void wt_fe2d_nodes(const wt_fe2d *f, int *nna, int *nnb)
+int wt__fe2d_ndof(const wt_fe2d *f) { return f->ndof; }
+void wt__fe2d_nodes(const wt_fe2d *f, int *nna, int *nnb)
 {
     *nna = f->nna;
     *nnb = f->nnb;
 }
-double wt_fe2d_node_a(const wt_fe2d *f, int ia) { return f->an[ia]; }
-double wt_fe2d_node_b(const wt_fe2d *f, int ib) { return f->bn[ib]; }
+double wt__fe2d_node_a(const wt_fe2d *f, int ia) { return f->an[ia]; }
+double wt__fe2d_node_b(const wt_fe2d *f, int ib) { return f->bn[ib]; }
 
 static double modfac(const wt_fe2d_spec *s, double b)
 {
@@ -112,7 +112,7 @@ static void dmat(const wt_fe2d *f, double fac, double D[4][4])
     }
 }
 
-void wt_fe2d_free(wt_fe2d *f)
+void wt__fe2d_free(wt_fe2d *f)
 {
     if (!f) return;
     free(f->an);
@@ -126,7 +126,7 @@ void wt_fe2d_free(wt_fe2d *f)
     free(f);
 }
 
-wt_fe2d *wt_fe2d_create(const wt_fe2d_spec *s)
+wt_fe2d *wt__fe2d_create(const wt_fe2d_spec *s)
 {
     if (s->na < 1 || s->nb < 1 || !(s->a1 > s->a0) || !(s->b1 > s->b0) || !(s->E > 0)) return NULL;
     wt_fe2d *f = calloc(1, sizeof *f);
@@ -144,7 +144,7 @@ wt_fe2d *wt_fe2d_create(const wt_fe2d_spec *s)
     f->fixed = calloc(f->ndof, 1);
     f->Kb = gsl_matrix_calloc(f->ndof, f->p + 1);
     if (!f->an || !f->bn || !f->ml || !f->fixed || !f->Kb) {
-        wt_fe2d_free(f);
+        wt__fe2d_free(f);
         return NULL;
     }
     double g = s->grade > 0 ? s->grade : 1, q = s->na > 1 ? pow(g, 1.0 / (s->na - 1)) : 1, sum = 0, h = 1;
@@ -232,7 +232,7 @@ wt_fe2d *wt_fe2d_create(const wt_fe2d_spec *s)
             f->col = malloc(sizeof(int) * (nnz + 1));
             f->val = malloc(sizeof(double) * (nnz + 1));
             if (!f->rowp || !f->col || !f->val) {
-                wt_fe2d_free(f);
+                wt__fe2d_free(f);
                 return NULL;
             }
         }
@@ -241,7 +241,7 @@ wt_fe2d *wt_fe2d_create(const wt_fe2d_spec *s)
     return f;
 }
 
-void wt_fe2d_pressure_a0(const wt_fe2d *f, double p, double *F)
+void wt__fe2d_pressure_a0(const wt_fe2d *f, double p, double *F)
 {
     /* edge a = a0 (ia = 0), traction p e_r outward (POLAR) : int p N r db */
     for (int eb = 0; eb < f->s.nb; eb++) {
@@ -254,7 +254,7 @@ void wt_fe2d_pressure_a0(const wt_fe2d *f, double p, double *F)
     }
 }
 
-void wt_fe2d_pressure_b0(const wt_fe2d *f, double p, double a_max, double *F)
+void wt__fe2d_pressure_b0(const wt_fe2d *f, double p, double a_max, double *F)
 {
     /* face b = b0 (ib = 0), traction p e_z (AXI), over the elements with a <= a_max: int p N r dr */
     for (int ea = 0; ea < f->s.na; ea++) {
@@ -269,7 +269,7 @@ void wt_fe2d_pressure_b0(const wt_fe2d *f, double p, double a_max, double *F)
     }
 }
 
-int wt_fe2d_static(const wt_fe2d *f, const double *F, double *u)
+int wt__fe2d_static(const wt_fe2d *f, const double *F, double *u)
 {
     gsl_matrix *L = gsl_matrix_alloc(f->ndof, f->p + 1);
     if (!L) return -1;
@@ -315,7 +315,7 @@ static void fields_local(const wt_fe2d *f, const double *u, int ea, int eb, doub
     }
 }
 
-void wt_fe2d_fields(const wt_fe2d *f, const double *u, int ia, int ib, double p, double out[7])
+void wt__fe2d_fields(const wt_fe2d *f, const double *u, int ia, int ib, double p, double out[7])
 {
     int ea = ia / 2, eb = ib / 2;
     if (ea >= f->s.na) ea = f->s.na - 1;
@@ -336,7 +336,7 @@ static int locate(const double *n, int ne, double c, double *x)
     return e;
 }
 
-void wt_fe2d_fields_at(const wt_fe2d *f, const double *u, double a, double b, double p, double out[7])
+void wt__fe2d_fields_at(const wt_fe2d *f, const double *u, double a, double b, double p, double out[7])
 {
     double x, y;
     int ea = locate(f->an, f->s.na, a, &x), eb = locate(f->bn, f->s.nb, b, &y);
@@ -381,7 +381,7 @@ static double lambda_max(const wt_fe2d *f, double *x, double *a)
     return 1.05 * lmax;
 }
 
-wt_status wt_fe2d_transient_at(const wt_fe2d *f, const double *F0, double p0, int nh, const double *th, const double *fh,
+wt_status wt__fe2d_transient_at(const wt_fe2d *f, const double *F0, double p0, int nh, const double *th, const double *fh,
                                int nst, const double *pa, const double *pb, int nt, const double *t, double cfl,
                                double *out, long *steps_out, wt_progress *pg)
 {
@@ -407,7 +407,7 @@ wt_status wt_fe2d_transient_at(const wt_fe2d *f, const double *F0, double p0, in
             double fr = hist_f(nh, th, fh, t[rec]);
             for (int k = 0; k < nst; k++) {
                 double o[7];
-                wt_fe2d_fields_at(f, x, pa[k], pb[k], p0 * fr, o);
+                wt__fe2d_fields_at(f, x, pa[k], pb[k], p0 * fr, o);
                 for (int m = 0; m < 7; m++) out[((size_t)k * 7 + m) * nt + rec] = o[m];
             }
             rec++;
@@ -424,21 +424,21 @@ wt_status wt_fe2d_transient_at(const wt_fe2d *f, const double *F0, double p0, in
     return st;
 }
 
-long wt_fe2d_transient(const wt_fe2d *f, const double *F0, double p0, int nh, const double *th, const double *fh,
+long wt__fe2d_transient(const wt_fe2d *f, const double *F0, double p0, int nh, const double *th, const double *fh,
                        int nst, const int *ia, const int *ib, int nt, const double *t, double cfl, double *out)
 {
     double *pa = malloc(sizeof(double) * (nst ? nst : 1)), *pb = malloc(sizeof(double) * (nst ? nst : 1));
     long steps = -1;
     if (pa && pb) {
         for (int k = 0; k < nst; k++) pa[k] = f->an[ia[k]], pb[k] = f->bn[ib[k]];
-        if (wt_fe2d_transient_at(f, F0, p0, nh, th, fh, nst, pa, pb, nt, t, cfl, out, &steps, NULL) != WT_OK) steps = -1;
+        if (wt__fe2d_transient_at(f, F0, p0, nh, th, fh, nst, pa, pb, nt, t, cfl, out, &steps, NULL) != WT_OK) steps = -1;
     }
     free(pa);
     free(pb);
     return steps;
 }
 
-int wt_fe2d_eigen(const wt_fe2d *f, int nev, double *hz)
+int wt__fe2d_eigen(const wt_fe2d *f, int nev, double *hz)
 {
     int n = f->ndof, m = 0;
     int *map = malloc(sizeof(int) * n);

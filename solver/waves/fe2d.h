@@ -29,45 +29,45 @@ typedef struct wt_fe2d_spec {
 
 typedef struct wt_fe2d wt_fe2d;
 
-wt_fe2d *wt_fe2d_create(const wt_fe2d_spec *s); /* NULL on bad spec or no memory */
-void wt_fe2d_free(wt_fe2d *f);
-int wt_fe2d_ndof(const wt_fe2d *f);
+wt_fe2d *wt__fe2d_create(const wt_fe2d_spec *s); /* NULL on bad spec or no memory */
+void wt__fe2d_free(wt_fe2d *f);
+int wt__fe2d_ndof(const wt_fe2d *f);
 /* Node counts along a and b (2 na + 1, 2 nb + 1) and the coordinate of node (ia, ib). */
-void wt_fe2d_nodes(const wt_fe2d *f, int *nna, int *nnb);
-double wt_fe2d_node_a(const wt_fe2d *f, int ia);
-double wt_fe2d_node_b(const wt_fe2d *f, int ib);
+void wt__fe2d_nodes(const wt_fe2d *f, int *nna, int *nnb);
+double wt__fe2d_node_a(const wt_fe2d *f, int ia);
+double wt__fe2d_node_b(const wt_fe2d *f, int ib);
 
 /* Nodal force of a pressure p (Pa) pushing on the face a = a0 (POLAR: the bore, outward) or on
  * the face b = b0 for a <= a_max (AXI: the footprint, in +z). Adds into F (ndof). */
-void wt_fe2d_pressure_a0(const wt_fe2d *f, double p, double *F);
-void wt_fe2d_pressure_b0(const wt_fe2d *f, double p, double a_max, double *F);
+void wt__fe2d_pressure_a0(const wt_fe2d *f, double p, double *F);
+void wt__fe2d_pressure_b0(const wt_fe2d *f, double p, double a_max, double *F);
 
 /* Static solution K u = F. 0 on success. */
-int wt_fe2d_static(const wt_fe2d *f, const double *F, double *u);
+int wt__fe2d_static(const wt_fe2d *f, const double *F, double *u);
 
 /* Fields at node (ia, ib) from the displacement u: out = u_a, u_b, s_aa, s_bb (POLAR s_tt;
  * AXI s_zz), s_third (POLAR s_zz; AXI s_tt), s_ab, and POLAR only s_tt_bc, the hoop stress from
  * the hoop strain with sigma_rr = -p imposed (p the bore pressure at that instant). */
-void wt_fe2d_fields(const wt_fe2d *f, const double *u, int ia, int ib, double p, double out[7]);
+void wt__fe2d_fields(const wt_fe2d *f, const double *u, int ia, int ib, double p, double out[7]);
 
 /* The same at a point (a, b) of the mesh (displacements interpolated, stresses from the strain in
  * the element holding it; on an element edge the element above it). */
-void wt_fe2d_fields_at(const wt_fe2d *f, const double *u, double a, double b, double p, double out[7]);
+void wt__fe2d_fields_at(const wt_fe2d *f, const double *u, double a, double b, double p, double out[7]);
 
 /* Explicit transient for F(t) = F0 f(t), zero initial state, f from hist (piecewise linear,
  * points th, fh). Records the fields at nst nodes (ia[k], ib[k]) at times t[0..nt-1]:
  * out[(k * 7 + field) * nt + i]. cfl: fraction of the stability limit (e.g. 0.8). Returns the
  * number of steps taken, -1 on failure. */
-long wt_fe2d_transient(const wt_fe2d *f, const double *F0, double p0, int nh, const double *th, const double *fh,
+long wt__fe2d_transient(const wt_fe2d *f, const double *F0, double p0, int nh, const double *th, const double *fh,
                     int nst, const int *ia, const int *ib, int nt, const double *t, double cfl, double *out);
 
 /* The same at nst points (pa[k], pb[k]) of the mesh, polling pg (may be NULL) for cancellation;
  * *steps (may be NULL) receives the step count. WT_ENOMEM, WT_ECANCELED. */
-wt_status wt_fe2d_transient_at(const wt_fe2d *f, const double *F0, double p0, int nh, const double *th, const double *fh,
+wt_status wt__fe2d_transient_at(const wt_fe2d *f, const double *F0, double p0, int nh, const double *th, const double *fh,
                                int nst, const double *pa, const double *pb, int nt, const double *t, double cfl,
                                double *out, long *steps, wt_progress *pg);
 
 /* Lowest nev eigenfrequencies (Hz) with the consistent mass (dense: small meshes only). */
-int wt_fe2d_eigen(const wt_fe2d *f, int nev, double *hz);
+int wt__fe2d_eigen(const wt_fe2d *f, int nev, double *hz);
 
 #endif

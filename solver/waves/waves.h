@@ -10,15 +10,15 @@
  *      the time grid are already checked; a model only checks what is specific to it and
  *      returns WT_EUNSUPPORTED (message via wt_error_set on wt_progress_error(pg)) for
  *      combinations it cannot do.
- *   2. The model allocates its result with wt_waves_out_create(spec, &out): that fills the
+ *   2. The model allocates its result with wt__waves_out_create(spec, &out): that fills the
  *      time grid t[0..n_t-1] = i * duration / (samples - 1) and one zero-filled set of
  *      histories per station (u, w, sigma_rr, sigma_tt, sigma_zz, tau_rz). It writes into
- *      those arrays, adds further per-station series with wt_waves_out_add_series() (key
+ *      those arrays, adds further per-station series with wt__waves_out_add_series() (key
  *      ending in its SI unit: "u_dot_mps", "v_m", "p_pa", ...), stores its eigenfrequencies
- *      with wt_waves_out_set_frequencies(), and reports what else it knows in the typed
+ *      with wt__waves_out_set_frequencies(), and reports what else it knows in the typed
  *      members of wt_waves_out (modes, wave speeds, rings, peak fields); a new kind of
  *      report is a new member there and in solver/output/waves_json.c, never free JSON.
- *   3. Its entry point has the signature of wt_waves_model_fn and is called by wt_waves_run()
+ *   3. Its entry point has the signature of wt_waves_model_fn and is called by wt__waves_run()
  *      (waves_run.c); solver/output/waves_json.c writes the `waves` section of the result.
  *      Entry points live each in their own file: waves_plane.c (plane_strain, plane_stress,
  *      pure_shear, radial segments), waves_axisym.c (axisymmetric), waves_circ.c
@@ -49,7 +49,7 @@ typedef enum wt_waves_model {
     WT_WAVES_MODEL_COUNT
 } wt_waves_model;
 /* "plane_strain", ... indexable by wt_waves_model, NULL-terminated. */
-extern const char *const wt_waves_model_names[];
+extern const char *const wt__waves_model_names[];
 
 typedef enum wt_waves_load_kind {
     WT_LOAD_PRESSURE,            /* amplitude in Pa: normal traction on the loaded surface */
@@ -61,14 +61,14 @@ typedef enum wt_waves_load_kind {
     WT_LOAD_ACCELERATION,        /* m/s2: prescribed normal acceleration (acoustic disk) */
     WT_LOAD_KIND_COUNT
 } wt_waves_load_kind;
-extern const char *const wt_waves_load_kind_names[];
+extern const char *const wt__waves_load_kind_names[];
 
 typedef enum wt_waves_outer {
     WT_OUTER_FREE,  /* traction-free outer surface (for the acoustic disk: the back face) */
     WT_OUTER_FIXED, /* displacement zero there */
     WT_OUTER_COUNT
 } wt_waves_outer;
-extern const char *const wt_waves_outer_names[];
+extern const char *const wt__waves_outer_names[];
 
 /* How the trajectory coupling turns the body's cross-section A(zeta) at distance zeta behind its
  * tip into the radial displacement of the bore r_p (waves_axisym.c). */
@@ -78,7 +78,7 @@ typedef enum wt_waves_wall {
     WT_WALL_NOSE_RADIUS,      /* u = sqrt(A / pi): the nose radius itself (seed appendix L) */
     WT_WALL_COUNT
 } wt_waves_wall;
-extern const char *const wt_waves_wall_names[];
+extern const char *const wt__waves_wall_names[];
 
 typedef enum wt_waves_inhomogeneity {
     WT_INHOM_NONE,
@@ -93,7 +93,7 @@ typedef enum wt_sls_method {
     WT_SLS_DAMPED_EQ34,  /* "damped_modes_eq34": the same with the approximate root of Eq. (34) */
     WT_SLS_METHOD_COUNT
 } wt_sls_method;
-extern const char *const wt_sls_method_names[];
+extern const char *const wt__sls_method_names[];
 
 /* How the circumferential model is solved (inhomogeneity.circumferential.method). */
 typedef enum wt_circ_method {
@@ -101,7 +101,7 @@ typedef enum wt_circ_method {
                                 faster at the validated accuracy (bench/RESULTS.md) */
     WT_CIRC_GALERKIN,        /* the seed's Galerkin expansion in homogeneous modes (circ.h) */
 } wt_circ_method;
-extern const char *const wt_circ_method_names[];
+extern const char *const wt__circ_method_names[];
 
 typedef struct wt_waves_material {
     double E;       /* Pa, Young's modulus; the relaxed modulus E_o of Eq. (31)-(33) when viscoelastic */
@@ -210,26 +210,26 @@ typedef struct wt_waves_spec {
     wt_circ_method circ_method;   /* WT_INHOM_CIRCUMFERENTIAL only */
 } wt_waves_spec;
 
-/* The section is read by solver/input/waves_case.c (wt_waves_spec_parse, waves_case.h). */
-void wt_waves_spec_free(wt_waves_spec *s);
+/* The section is read by solver/input/waves_case.c (wt__waves_spec_parse, waves_case.h). */
+void wt__waves_spec_free(wt_waves_spec *s);
 
 /* Wave speeds of a material (Table I of appendix K): dilatational c_d = sqrt((lambda + 2 mu) / rho)
  * and shear c_s = sqrt(mu / rho), m/s. */
-double wt_waves_cd(const wt_waves_material *m);
-double wt_waves_cs(const wt_waves_material *m);
+double wt__waves_cd(const wt_waves_material *m);
+double wt__waves_cs(const wt_waves_material *m);
 
 /* ---------------------------------------------------------------- load histories */
 
 /* factor(t) as defined for wt_waves_history (right-continuous at a jump, left at t[n-1]). */
-double wt_waves_history_eval(const wt_waves_history *h, double t);
+double wt__waves_history_eval(const wt_waves_history *h, double t);
 /* The one-sided limits of factor at t: side < 0 from the left (0 at t <= t[0]), side > 0 from
- * the right (0 at t >= t[n-1]), side 0 the value itself (wt_waves_history_eval). They differ at
+ * the right (0 at t >= t[n-1]), side 0 the value itself (wt__waves_history_eval). They differ at
  * the jumps only, where an exact integrator splits its step. */
-double wt_waves_history_limit(const wt_waves_history *h, double t, int side);
+double wt__waves_history_limit(const wt_waves_history *h, double t, int side);
 /* d factor / dt at t: the slope of the piece holding t (0 outside [t[0], t[n-1]]). */
-double wt_waves_history_slope(const wt_waves_history *h, double t);
+double wt__waves_history_slope(const wt_waves_history *h, double t);
 /* The k-fold integral from 0 to t of factor, k = 0..3 (k = 0 is the value), exact: units s^k. */
-double wt_waves_history_integral(const wt_waves_history *h, int k, double t);
+double wt__waves_history_integral(const wt_waves_history *h, int k, double t);
 
 /* Exact one-step propagator of the damped oscillator
  *     y'' + 2 zeta omega y' + omega^2 y = q(t),     omega >= 0, zeta >= 0,
@@ -244,7 +244,7 @@ typedef struct wt_osc_step {
     double a11, a12, a21, a22; /* A */
     double b1a, b1b, b2a, b2b; /* B: y gets b1a qa + b1b qb, y' gets b2a qa + b2b qb */
 } wt_osc_step;
-void wt_osc_step_init(wt_osc_step *s, double omega, double zeta, double h);
+void wt__osc_step_init(wt_osc_step *s, double omega, double zeta, double h);
 static inline void wt_osc_step_apply(const wt_osc_step *s, double qa, double qb, double *y, double *yd)
 {
     double y0 = *y, v0 = *yd;
@@ -255,18 +255,18 @@ static inline void wt_osc_step_apply(const wt_osc_step *s, double qa, double qb,
 /* Response of the same oscillator to q(t) = factor(t) of history h, at rest before t = 0, at
  * the n_t times ts (non-decreasing; times before h->t[0] give 0). Writes y and its first three
  * time derivatives at each time (any output may be NULL); y'' = q - 2 zeta omega y' - omega^2 y
- * and y''' = q' - 2 zeta omega y'' - omega^2 y' with q, q' as wt_waves_history_eval/_slope.
+ * and y''' = q' - 2 zeta omega y'' - omega^2 y' with q, q' as wt__waves_history_eval/_slope.
  * So the response to q' is y' and to q'' is y'': the modal amplitude of a static-dynamic
  * superposition (appendix G Eq. C9) driven by a piecewise-linear f_p is exact at every time,
  * independent of the sampling. Cost O(n + n_t) with one step propagator per distinct step.
  * Errors: WT_EINVAL for a negative or non-finite omega or zeta, decreasing ts. */
-wt_status wt_osc_response(const wt_waves_history *h, double omega, double zeta, const double *ts,
+wt_status wt__osc_response(const wt_waves_history *h, double omega, double zeta, const double *ts,
                           size_t n_t, double *y, double *yd, double *ydd, double *yddd);
 
 /* The same with q(ts[k]) and q'(ts[k]) given in qs and qds (n_t values each, as returned by
- * wt_waves_history_eval and _slope; either may be NULL), for many oscillators driven by the
+ * wt__waves_history_eval and _slope; either may be NULL), for many oscillators driven by the
  * same history at the same times. */
-wt_status wt_osc_response_q(const wt_waves_history *h, double omega, double zeta, const double *ts, size_t n_t,
+wt_status wt__osc_response_q(const wt_waves_history *h, double omega, double zeta, const double *ts, size_t n_t,
                             const double *qs, const double *qds, double *y, double *yd, double *ydd, double *yddd);
 
 /* Exact one-step propagator of the first-order lag z' = lambda z + q(t) (lambda in 1/s, any
@@ -279,7 +279,7 @@ typedef struct wt_lag_step {
     double h, lambda;
     double E, p1, p2;
 } wt_lag_step;
-void wt_lag_step_init(wt_lag_step *s, double lambda, double h);
+void wt__lag_step_init(wt_lag_step *s, double lambda, double h);
 static inline void wt_lag_step_apply(const wt_lag_step *s, double qa, double qb, double *z)
 {
     *z = s->E * *z + qa * s->p1 + (qb - qa) * s->p2 / s->h;
@@ -289,7 +289,7 @@ static inline void wt_lag_step_apply(const wt_lag_step *s, double qa, double qb,
  * before t = 0, at the n_t times ts (non-decreasing): z(t) = int_0^t e^(lambda (t - s)) q(s) ds,
  * exact for the piecewise-linear q (series for |lambda h| < 0.1). lambda in 1/s, any finite
  * value (negative: a relaxation). Errors: WT_EINVAL for a non-finite lambda, decreasing ts. */
-wt_status wt_lag_response(const wt_waves_history *h, double lambda, const double *ts, size_t n_t, double *z);
+wt_status wt__lag_response(const wt_waves_history *h, double lambda, const double *ts, size_t n_t, double *z);
 
 /* ---------------------------------------------------------------- standard linear solid */
 
@@ -298,7 +298,7 @@ wt_status wt_lag_response(const wt_waves_history *h, double lambda, const double
  * the relaxed modulus is omega_o, i.e. the root of omega^2 = omega_o^2 beta(omega) with
  * beta = (1 + i omega tau_sigma) / (1 + i omega tau_epsilon), by Newton from omega_o beta^1/2.
  * WT_ENOCONV if Newton fails. seed_approx: Eq. (34) instead (two fixed-point steps). */
-wt_status wt_sls_omega(double omega_o, double tau_sigma, double tau_epsilon, int seed_approx, double *omega_r,
+wt_status wt__sls_omega(double omega_o, double tau_sigma, double tau_epsilon, int seed_approx, double *omega_r,
                        double *omega_i);
 
 /* Partial fractions of one mode of the standard linear solid (waves_sls.c): with w2 the mode's
@@ -311,7 +311,7 @@ wt_status wt_sls_omega(double omega_o, double tau_sigma, double tau_epsilon, int
 typedef struct wt_sls_pf {
     double c0, p1, p2, r3, r4;
 } wt_sls_pf;
-wt_sls_pf wt_sls_fractions(double w2, double te, double ts, double wr, double wi, double s3, int p, int m, int n, int d4);
+wt_sls_pf wt__sls_fractions(double w2, double te, double ts, double wr, double wi, double s3, int p, int m, int n, int d4);
 
 /* One mode of material m loaded by surface tractions, its modal force g(t) (rad/s^2 per unit
  * coordinate): the displacement coordinate a = c0 g + cy y + cyd y' + c3 z3 + c4 z4 (multiplying
@@ -330,7 +330,7 @@ typedef struct wt_sls_mode {
     double c0, cy, cyd, c3, c4;
     double d0, dy, dyd, d3;
 } wt_sls_mode;
-wt_status wt_sls_traction_mode(double omega_o, const wt_waves_material *m, wt_sls_mode *out);
+wt_status wt__sls_traction_mode(double omega_o, const wt_waves_material *m, wt_sls_mode *out);
 
 /* ---------------------------------------------------------------- results */
 
@@ -344,7 +344,7 @@ typedef struct wt_waves_series {
 
 typedef struct wt_waves_station_out {
     double r, z, theta; /* m, m, rad (copied from the spec) */
-    /* n_t values each, owned, zero-filled by wt_waves_out_create. */
+    /* n_t values each, owned, zero-filled by wt__waves_out_create. */
     double *u, *w, *sigma_rr, *sigma_tt, *sigma_zz, *tau_rz;
     size_t n_extra;
     wt_waves_series extra[WT_WAVES_MAX_EXTRA];
@@ -396,7 +396,7 @@ typedef struct wt_waves_peak_profile {
     double area_above_threshold;   /* m2 */
 } wt_waves_peak_profile;
 
-/* How a trajectory drove the wall (the section's "trajectory", wt_waves_run_trajectory). */
+/* How a trajectory drove the wall (the section's "trajectory", wt__waves_run_trajectory). */
 typedef struct wt_waves_drive {
     const char *body, *wall_motion; /* static names */
     double nose_radius, profile_length, max_wall_displacement, entry, depth_at_end; /* m */
@@ -421,18 +421,18 @@ typedef struct wt_waves_out {
 } wt_waves_out;
 
 /* A result for spec s: time grid, stations, zeroed histories, no model information. WT_ENOMEM. */
-wt_status wt_waves_out_create(const wt_waves_spec *s, wt_waves_out **out);
-void wt_waves_out_free(wt_waves_out *o);
+wt_status wt__waves_out_create(const wt_waves_spec *s, wt_waves_out **out);
+void wt__waves_out_free(wt_waves_out *o);
 /* Adds a zero-filled series named key (< WT_WAVES_KEY_MAX bytes, not one of the standard
  * keys) to station i and returns its array in *v (owned by o). WT_EINVAL for a bad index or
  * key, WT_ETOOBIG past WT_WAVES_MAX_EXTRA, WT_ENOMEM. */
-wt_status wt_waves_out_add_series(wt_waves_out *o, size_t i, const char *key, double **v);
+wt_status wt__waves_out_add_series(wt_waves_out *o, size_t i, const char *key, double **v);
 /* Copies n frequencies (Hz). WT_ENOMEM. */
-wt_status wt_waves_out_set_frequencies(wt_waves_out *o, const double *hz, size_t n);
+wt_status wt__waves_out_set_frequencies(wt_waves_out *o, const double *hz, size_t n);
 /* Marks the modes as reported with every member unset (counts -1, numbers NaN). */
-void wt_waves_modes_init(wt_waves_modes *m);
+void wt__waves_modes_init(wt_waves_modes *m);
 /* A copy of x[0..n) (NULL on allocation failure; a 1-element buffer for n == 0). */
-double *wt_waves_copy(const double *x, size_t n);
+double *wt__waves_copy(const double *x, size_t n);
 /* The `waves` section is written from a wt_waves_out by solver/output/waves_json.c. */
 
 /* ---------------------------------------------------------------- running */
@@ -442,27 +442,27 @@ double *wt_waves_copy(const double *x, size_t n);
  * WT_ECANCELED when the cancel flag is raised (poll wt_progress_check in long loops). */
 typedef wt_status (*wt_waves_model_fn)(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out);
 
-wt_status wt_waves_plane_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out);    /* waves_plane.c */
-wt_status wt_waves_axisym_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out);   /* waves_axisym.c */
-wt_status wt_waves_circ_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out);     /* waves_circ.c */
-wt_status wt_waves_acoustic_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out); /* waves_acoustic.c */
-wt_status wt_waves_mixed_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out); /* waves_mixed.c */
+wt_status wt__waves_plane_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out);    /* waves_plane.c */
+wt_status wt__waves_axisym_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out);   /* waves_axisym.c */
+wt_status wt__waves_circ_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out);     /* waves_circ.c */
+wt_status wt__waves_acoustic_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out); /* waves_acoustic.c */
+wt_status wt__waves_mixed_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out); /* waves_mixed.c */
 
 /* The entry point that solves s (by model and inhomogeneity), NULL when none applies. */
-wt_waves_model_fn wt_waves_model_for(const wt_waves_spec *s);
+wt_waves_model_fn wt__waves_model_for(const wt_waves_spec *s);
 
-/* Solves s; on success *out is the new result (free with wt_waves_out_free). Reports progress
+/* Solves s; on success *out is the new result (free with wt__waves_out_free). Reports progress
  * through pg (stage "waves"). Errors as the model's; *out is NULL. */
-wt_status wt_waves_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out);
+wt_status wt__waves_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out);
 
 /* The same for a spec with from_trajectory: the prescribed wall motion is built from the
  * trajectory record tr (tip depth along the line of flight against time) and the body's nose
  * profile (sphere: its front hemisphere; cylinder, disc: the flat face and the length), then
  * solved by the axisymmetric model (waves_axisym.c). tr and body are borrowed. Errors as
- * wt_waves_run, WT_EUNSUPPORTED for a body shape without a nose profile. */
+ * wt__waves_run, WT_EUNSUPPORTED for a body shape without a nose profile. */
 struct wt_traj;
 struct wt_body;
-wt_status wt_waves_run_trajectory(const wt_waves_spec *s, const struct wt_traj *tr, const struct wt_body *body,
+wt_status wt__waves_run_trajectory(const wt_waves_spec *s, const struct wt_traj *tr, const struct wt_body *body,
                                   wt_progress *pg, wt_waves_out **out);
 
 #endif

@@ -86,7 +86,7 @@ static wt_status axisym_spec_of(const wt_waves_spec *s, wt_axisym_spec *a, wt_er
     case WT_LOAD_AXIAL_DISPLACEMENT: a->problem = WT_AXISYM_AXIAL; a->drive = WT_AXISYM_DISPLACEMENT; break;
     default:
         return wt_error_set(err, WT_EUNSUPPORTED, "/waves/load/kind", "the axisymmetric model takes no %s load",
-                            wt_waves_load_kind_names[s->load.kind]);
+                            wt__waves_load_kind_names[s->load.kind]);
     }
     a->centre_collocation = s->ring_centre;
     if (!s->from_trajectory) {
@@ -123,7 +123,7 @@ static wt_status solve_converged(const wt_waves_spec *s, wt_axisym_spec *a, wt_a
     for (;;) {
         a->n_axial = M;
         a->n_radial = J;
-        st = wt_axisym_solve(a, res, pg);
+        st = wt__axisym_solve(a, res, pg);
         if (st != WT_OK) break;
         if (prev) {
             *change = rel_change(prev, *res);
@@ -132,13 +132,13 @@ static wt_status solve_converged(const wt_waves_spec *s, wt_axisym_spec *a, wt_a
         if (*converged) break;
         int M2 = grow_m ? 2 * M : M, J2 = grow_j ? 2 * J : J;
         if ((long)M2 * J2 > AUTO_MAX_MODES || M2 > WT_WAVES_MAX_MODES || J2 > WT_WAVES_MAX_MODES) break;
-        wt_axisym_result_free(prev);
+        wt__axisym_result_free(prev);
         prev = *res;
         *res = NULL;
         M = M2;
         J = J2;
     }
-    wt_axisym_result_free(prev);
+    wt__axisym_result_free(prev);
     return st;
 }
 
@@ -155,7 +155,7 @@ static wt_status copy_stations(const wt_axisym_result *res, size_t nt, wt_waves_
         memcpy(so->sigma_zz, res->szz + b, nt * sizeof(double));
         memcpy(so->tau_rz, res->trz + b, nt * sizeof(double));
         double *p = NULL;
-        wt_status st = wt_waves_out_add_series(o, k, "p_pa", &p);
+        wt_status st = wt__waves_out_add_series(o, k, "p_pa", &p);
         if (st != WT_OK) return st;
         memcpy(p, res->p + b, nt * sizeof(double));
     }
@@ -171,8 +171,8 @@ static wt_status copy_rings(const wt_axisym_spec *a, const wt_axisym_result *res
     r->n = res->n_rings;
     r->n_t = nt;
     r->axial = a->problem != WT_AXISYM_RADIAL;
-    r->z1 = wt_waves_copy(res->ring_z1, res->n_rings);
-    r->z2 = wt_waves_copy(res->ring_z2, res->n_rings);
+    r->z1 = wt__waves_copy(res->ring_z1, res->n_rings);
+    r->z2 = wt__waves_copy(res->ring_z2, res->n_rings);
     r->load = malloc((r->n * nt + 1) * sizeof *r->load);
     if (a->drive == WT_AXISYM_DISPLACEMENT) r->drive = malloc((r->n * nt + 1) * sizeof *r->drive);
     if (!r->z1 || !r->z2 || !r->load || (a->drive == WT_AXISYM_DISPLACEMENT && !r->drive)) return WT_ENOMEM;
@@ -193,12 +193,12 @@ static wt_status copy_peak_map(const wt_waves_spec *s, const wt_axisym_result *r
     size_t nr = (size_t)res->map_nr, nfit = 0;
     while (nfit < nr && res->map_r[nfit] <= 4 * s->r_inner) nfit++;
     pm->n_r = nr;
-    pm->r = wt_waves_copy(res->map_r, nr);
-    pm->peak_pressure = wt_waves_copy(res->peak_p_vs_r, nr);
+    pm->r = wt__waves_copy(res->map_r, nr);
+    pm->peak_pressure = wt__waves_copy(res->peak_p_vs_r, nr);
     pm->threshold = res->map_threshold;
     pm->volume_above = res->volume_above;
     pm->volume = res->volume_total;
-    pm->falloff_exponent = wt_axisym_falloff_exponent(nfit, res->map_r, res->peak_p_vs_r);
+    pm->falloff_exponent = wt__axisym_falloff_exponent(nfit, res->map_r, res->peak_p_vs_r);
     pm->grid_nr = res->map_nr;
     pm->grid_nz = res->map_nz;
     return pm->r && pm->peak_pressure ? WT_OK : WT_ENOMEM;
@@ -209,13 +209,13 @@ static wt_status result_of(const wt_waves_spec *s, const wt_axisym_spec *a, cons
                            double change, wt_waves_out **out)
 {
     wt_waves_out *o = NULL;
-    wt_status st = wt_waves_out_create(s, &o);
-    if (st == WT_OK) st = wt_waves_out_set_frequencies(o, res->freq_hz, res->n_modes);
+    wt_status st = wt__waves_out_create(s, &o);
+    if (st == WT_OK) st = wt__waves_out_set_frequencies(o, res->freq_hz, res->n_modes);
     size_t nt = o && res->n_t > o->n_t ? o->n_t : res->n_t;
     if (st == WT_OK) st = copy_stations(res, nt, o);
     if (st == WT_OK) {
         wt_waves_modes *m = &o->modes;
-        wt_waves_modes_init(m);
+        wt__waves_modes_init(m);
         m->axial = res->n_axial;
         m->radial = res->n_radial;
         m->static_terms = res->n_static;
@@ -224,14 +224,14 @@ static wt_status result_of(const wt_waves_spec *s, const wt_axisym_spec *a, cons
         m->change = change;
         if (s->material.viscoelastic) {
             m->n_damping = res->n_modes;
-            m->damping_ratios = wt_waves_copy(res->zeta, res->n_modes);
+            m->damping_ratios = wt__waves_copy(res->zeta, res->n_modes);
             if (!m->damping_ratios) st = WT_ENOMEM;
         }
     }
     if (st == WT_OK) st = copy_rings(a, res, nt, o);
     if (st == WT_OK) st = copy_peak_map(s, res, o);
     if (st != WT_OK) {
-        wt_waves_out_free(o);
+        wt__waves_out_free(o);
         return st;
     }
     *out = o;
@@ -239,7 +239,7 @@ static wt_status result_of(const wt_waves_spec *s, const wt_axisym_spec *a, cons
 }
 
 /* spec -> solution, grown until converged -> result. */
-wt_status wt_waves_axisym_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out)
+wt_status wt__waves_axisym_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out)
 {
     *out = NULL;
     wt_error *err = wt_progress_error(pg);
@@ -269,7 +269,7 @@ wt_status wt_waves_axisym_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_
     free(st_z);
     if (st != WT_OK) return st;
     st = result_of(s, &a, res, converged, change, out);
-    wt_axisym_result_free(res);
+    wt__axisym_result_free(res);
     if (st != WT_OK) return wt_error_set(err, st, "/waves", "%s", wt_strerror(st));
     return WT_OK;
 }
@@ -326,7 +326,7 @@ static double mesh_section_area(const wt_mesh *m, double x0)
  * function). */
 static wt_status nose_profile(const wt_body *body, double *zeta, double *area, size_t *np, wt_error *err)
 {
-    const wt_body_spec *bs = wt_body_get_spec(body);
+    const wt_body_spec *bs = wt__body_get_spec(body);
     double R = 0.5 * bs->diameter;
     switch (bs->shape) {
     case WT_SHAPE_SPHERE:
@@ -341,7 +341,7 @@ static wt_status nose_profile(const wt_body *body, double *zeta, double *area, s
         *np = 2;
         zeta[0] = 0;
         zeta[1] = bs->length > 0 ? bs->length : R;
-        area[0] = area[1] = wt_body_presented_area(body);
+        area[0] = area[1] = wt__body_presented_area(body);
         return WT_OK;
     case WT_SHAPE_CUT_CYLINDER: {
         /* the cut plane x = short + (L - short)(y + a)/(2a): the section x = L - zeta holds the
@@ -360,7 +360,7 @@ static wt_status nose_profile(const wt_body *body, double *zeta, double *area, s
     case WT_SHAPE_MESH: {
         const wt_mesh *m = bs->mesh;
         wt_vec3 ex = wt_v3(1, 0, 0), mex = wt_v3(-1, 0, 0);
-        double xmax = wt_body_support(body, ex, NULL), xmin = -wt_body_support(body, mex, NULL), ext = xmax - xmin;
+        double xmax = wt__body_support(body, ex, NULL), xmin = -wt__body_support(body, mex, NULL), ext = xmax - xmin;
         if (!m || !(ext > 0)) break;
         *np = NOSE_POINTS;
         for (size_t i = 0; i < *np; i++) {
@@ -375,17 +375,17 @@ static wt_status nose_profile(const wt_body *body, double *zeta, double *area, s
         break;
     }
     return wt_error_set(err, WT_EUNSUPPORTED, "/projectile/shape", "the trajectory coupling of the waves has no nose profile for a %s",
-                        (unsigned)bs->shape < WT_SHAPE_COUNT ? wt_shape_names[bs->shape] : "body of unknown shape");
+                        (unsigned)bs->shape < WT_SHAPE_COUNT ? wt__shape_names[bs->shape] : "body of unknown shape");
 }
 
-wt_status wt_waves_run_trajectory(const wt_waves_spec *s, const wt_traj *tr, const wt_body *body, wt_progress *pg,
+wt_status wt__waves_run_trajectory(const wt_waves_spec *s, const wt_traj *tr, const wt_body *body, wt_progress *pg,
                                   wt_waves_out **out)
 {
     *out = NULL;
     wt_error *err = wt_progress_error(pg);
     if (!s->from_trajectory || s->model != WT_WAVES_AXISYMMETRIC)
         return wt_error_set(err, WT_EINVAL, "/waves/source", "the waves section does not take the trajectory");
-    const wt_body_spec *bs = wt_body_get_spec(body);
+    const wt_body_spec *bs = wt__body_get_spec(body);
     double zeta[NOSE_POINTS], area[NOSE_POINTS], rad[NOSE_POINTS], amax = 0, umax = 0;
     size_t np = 0;
     wt_status st = nose_profile(body, zeta, area, &np, err);
@@ -418,17 +418,17 @@ wt_status wt_waves_run_trajectory(const wt_waves_spec *s, const wt_traj *tr, con
     wt_axisym_track tk = {n, t, depth, np, zeta, rad, s->entry};
     wt_waves_spec copy = *s;
     copy.track = &tk;
-    st = wt_waves_run(&copy, pg, out);
+    st = wt__waves_run(&copy, pg, out);
     if (st == WT_OK) {
         wt_waves_drive *d = malloc(sizeof *d);
         if (d) {
-            *d = (wt_waves_drive){.body = wt_shape_names[bs->shape], .wall_motion = wt_waves_wall_names[s->wall_motion],
+            *d = (wt_waves_drive){.body = wt__shape_names[bs->shape], .wall_motion = wt__waves_wall_names[s->wall_motion],
                                   .nose_radius = sqrt(amax / M_PI), .profile_length = zeta[np - 1],
                                   .max_wall_displacement = umax, .entry = s->entry, .depth_at_end = depth[n - 1],
                                   .samples = (long)n};
             (*out)->drive = d;
         } else {
-            wt_waves_out_free(*out);
+            wt__waves_out_free(*out);
             *out = NULL;
             st = wt_error_set(err, WT_ENOMEM, "/waves", "out of memory");
         }

@@ -38,7 +38,7 @@ static wt_status histories(const wt_circ *c, const wt_waves_spec *s, const doubl
     for (size_t k = 0; st == WT_OK && k < s->n_stations; k++) {
         double *f[WT_CIRC_NF];
         for (int m = 0; m < WT_CIRC_NF; m++) f[m] = out + (k * WT_CIRC_NF + m) * n_t;
-        st = wt_circ_history(c, &s->load.history, s->stations[k].r, s->stations[k].theta, t, (int)n_t, f);
+        st = wt__circ_history(c, &s->load.history, s->stations[k].r, s->stations[k].theta, t, (int)n_t, f);
     }
     return st;
 }
@@ -101,7 +101,7 @@ static int settled(circ_work *w, const wt_waves_spec *s, size_t nt)
 static wt_status galerkin_solve(const wt_waves_spec *s, wt_waves_out *o, circ_work *w, wt_progress *pg, wt_error *err)
 {
     wt_circ_spec cs;
-    wt_circ_spec_default(&cs);
+    wt__circ_spec_default(&cs);
     cs.E = s->material.E;
     cs.rho = s->material.density;
     cs.nu = s->material.poisson;
@@ -121,9 +121,9 @@ static wt_status galerkin_solve(const wt_waves_spec *s, wt_waves_out *o, circ_wo
     while (st == WT_OK) {
         cs.n_harm = H;
         cs.n_radial = R;
-        wt_circ_free(c);
+        wt__circ_free(c);
         c = NULL;
-        if ((st = wt_circ_create(&cs, &c, pg, err)) != WT_OK) break;
+        if ((st = wt__circ_create(&cs, &c, pg, err)) != WT_OK) break;
         if ((st = histories(c, s, o->t, nt, w->cur)) != WT_OK) {
             wt_error_set(err, st, "", "circumferential histories failed: %s", wt_strerror(st));
             break;
@@ -141,10 +141,10 @@ static wt_status galerkin_solve(const wt_waves_spec *s, wt_waves_out *o, circ_wo
     }
     if (st == WT_OK) {
         int nc;
-        const double *fc = wt_circ_coupled_freqs(c, &nc);
-        st = wt_waves_out_set_frequencies(o, fc, (size_t)(nc < 200 ? nc : 200));
+        const double *fc = wt__circ_coupled_freqs(c, &nc);
+        st = wt__waves_out_set_frequencies(o, fc, (size_t)(nc < 200 ? nc : 200));
         int eff_h = s->n_cos > 0 ? H : 1; /* homogeneous: n = 0 alone */
-        wt_waves_modes_init(&o->modes);
+        wt__waves_modes_init(&o->modes);
         o->modes.method = "galerkin";
         o->modes.harmonics = eff_h;
         o->modes.radial = R;
@@ -153,7 +153,7 @@ static wt_status galerkin_solve(const wt_waves_spec *s, wt_waves_out *o, circ_wo
         o->modes.change = w->change;
         if (pg && !st) pg->modes += (long)eff_h * R;
     }
-    wt_circ_free(c);
+    wt__circ_free(c);
     return st;
 }
 
@@ -161,7 +161,7 @@ static long fe_dofs(int nr, int ns) { return 2L * (2 * nr + 1) * (2 * ns + 1); }
 
 static wt_status fe_solve(const wt_waves_spec *s, wt_waves_out *o, circ_work *w, wt_progress *pg, wt_error *err)
 {
-    double sector = wt_circ_fe_sector(s);
+    double sector = wt__circ_fe_sector(s);
     int fixed = s->modes[0] > 0 && s->modes[1] > 0;
     int NS = fixed ? (int)s->modes[0] : (int)ceil(FE_START_SECTOR * sector / (0.5 * M_PI) - 1e-9);
     int NR = fixed ? (int)s->modes[1] : FE_START_RADIAL;
@@ -173,7 +173,7 @@ static wt_status fe_solve(const wt_waves_spec *s, wt_waves_out *o, circ_work *w,
     wt_status st = WT_OK;
     w->converged = fixed;
     while (st == WT_OK) {
-        if ((st = wt_circ_fe_histories(s, NR, NS, o->t, nt, w->cur, &steps, pg)) != WT_OK) {
+        if ((st = wt__circ_fe_histories(s, NR, NS, o->t, nt, w->cur, &steps, pg)) != WT_OK) {
             if (st != WT_ECANCELED) wt_error_set(err, st, "", "circumferential finite elements failed: %s", wt_strerror(st));
             break;
         }
@@ -184,7 +184,7 @@ static wt_status fe_solve(const wt_waves_spec *s, wt_waves_out *o, circ_work *w,
         wt_progress_report(pg, fmin(0.9, 0.15 * w->rounds), "waves");
     }
     if (st == WT_OK) {
-        wt_waves_modes_init(&o->modes);
+        wt__waves_modes_init(&o->modes);
         o->modes.method = "finite_elements";
         o->modes.sector_elements = NS;
         o->modes.radial_elements = NR;
@@ -208,9 +208,9 @@ static wt_status fill_stations(const wt_waves_spec *s, wt_waves_out *o, const do
         wt_waves_station_out *so = &o->stations[k];
         double *v = NULL, *trt = NULL, *bc = NULL;
         int bore = fabs(so->r - s->r_inner) <= 1e-9 * s->r_inner;
-        st = wt_waves_out_add_series(o, k, "v_m", &v);
-        if (!st) st = wt_waves_out_add_series(o, k, "tau_rt_pa", &trt);
-        if (!st && bore) st = wt_waves_out_add_series(o, k, "sigma_tt_bc_pa", &bc);
+        st = wt__waves_out_add_series(o, k, "v_m", &v);
+        if (!st) st = wt__waves_out_add_series(o, k, "tau_rt_pa", &trt);
+        if (!st && bore) st = wt__waves_out_add_series(o, k, "sigma_tt_bc_pa", &bc);
         double *dst[WT_CIRC_NF] = {so->u, v, so->sigma_rr, so->sigma_tt, so->sigma_zz, trt, bc};
         for (int m = 0; !st && m < WT_CIRC_NF; m++)
             if (dst[m]) memcpy(dst[m], cur + (k * WT_CIRC_NF + m) * nt, nt * sizeof(double));
@@ -218,7 +218,7 @@ static wt_status fill_stations(const wt_waves_spec *s, wt_waves_out *o, const do
     return st;
 }
 
-wt_status wt_waves_circ_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out)
+wt_status wt__waves_circ_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **out)
 {
     wt_error *err = wt_progress_error(pg);
     *out = NULL;
@@ -231,7 +231,7 @@ wt_status wt_waves_circ_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_ou
         return wt_error_set(err, WT_ERANGE, "/waves/modes", "the circumferential model takes at most %d harmonics and 2000 radial functions",
                             CAP_HARMONICS * 4);
     wt_waves_out *o = NULL;
-    wt_status st = wt_waves_out_create(s, &o);
+    wt_status st = wt__waves_out_create(s, &o);
     if (st) return wt_error_set(err, st, "", "out of memory");
     size_t nh = s->n_stations * WT_CIRC_NF * o->n_t;
     circ_work w = {calloc(nh ? nh : 1, sizeof(double)), calloc(nh ? nh : 1, sizeof(double)), NAN, 0, 0};
@@ -243,7 +243,7 @@ wt_status wt_waves_circ_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_ou
     free(w.cur);
     free(w.prev);
     if (st) {
-        wt_waves_out_free(o);
+        wt__waves_out_free(o);
         wt_error_set(err, st, "", "circumferential model failed: %s", wt_strerror(st)); /* unless set already */
         return st;
     }

@@ -35,7 +35,7 @@ static long piece_of(const wt_waves_history *h, double x)
     return (long)lo;
 }
 
-double wt_waves_history_eval(const wt_waves_history *h, double t)
+double wt__waves_history_eval(const wt_waves_history *h, double t)
 {
     long i = piece_of(h, t);
     if (i < 0) return 0.0;
@@ -45,7 +45,7 @@ double wt_waves_history_eval(const wt_waves_history *h, double t)
     return h->f[i] + (h->f[i + 1] - h->f[i]) * (t - t0) / (t1 - t0);
 }
 
-double wt_waves_history_slope(const wt_waves_history *h, double t)
+double wt__waves_history_slope(const wt_waves_history *h, double t)
 {
     long i = piece_of(h, t);
     if (i < 0) return 0.0;
@@ -57,11 +57,11 @@ double wt_waves_history_slope(const wt_waves_history *h, double t)
     return (h->f[i + 1] - h->f[i]) / (h->t[i + 1] - h->t[i]);
 }
 
-double wt_waves_history_limit(const wt_waves_history *h, double t, int side)
+double wt__waves_history_limit(const wt_waves_history *h, double t, int side)
 {
     size_t n = h->n;
     if (n == 0) return 0.0;
-    if (side > 0) return t >= h->t[n - 1] ? 0.0 : wt_waves_history_eval(h, t);
+    if (side > 0) return t >= h->t[n - 1] ? 0.0 : wt__waves_history_eval(h, t);
     if (side < 0) {
         if (t <= h->t[0] || t > h->t[n - 1]) return 0.0;
         size_t lo = 0, hi = n - 1; /* the last i with t[i] < t: then t[i] < t <= t[i + 1] */
@@ -74,7 +74,7 @@ double wt_waves_history_limit(const wt_waves_history *h, double t, int side)
         }
         return h->f[lo] + (h->f[lo + 1] - h->f[lo]) * (t - h->t[lo]) / (h->t[lo + 1] - h->t[lo]);
     }
-    return wt_waves_history_eval(h, t);
+    return wt__waves_history_eval(h, t);
 }
 
 /* x^k / k! */
@@ -86,9 +86,9 @@ static double pw(double x, int k)
     return r * inv_fact[k];
 }
 
-double wt_waves_history_integral(const wt_waves_history *h, int k, double t)
+double wt__waves_history_integral(const wt_waves_history *h, int k, double t)
 {
-    if (k <= 0) return wt_waves_history_eval(h, t);
+    if (k <= 0) return wt__waves_history_eval(h, t);
     if (k > 3) k = 3;
     /* Cauchy: I_k(t) = int_0^t (t - s)^(k-1) / (k-1)! f(s) ds, piece by piece. */
     double sum = 0.0;
@@ -121,7 +121,7 @@ static double t_exp_moment(double s, double h)
     return ((x - 1.0) * exp(x) + 1.0) / (s * s);
 }
 
-void wt_osc_step_init(wt_osc_step *s, double omega, double zeta, double h)
+void wt__osc_step_init(wt_osc_step *s, double omega, double zeta, double h)
 {
     double g, gd, i0, i1;
     double wh = omega * h;
@@ -260,13 +260,13 @@ static int walk_next(walker *w, double T, size_t k, double *dt, double *qa, doub
     return 1;
 }
 
-wt_status wt_osc_response(const wt_waves_history *h, double omega, double zeta, const double *ts,
+wt_status wt__osc_response(const wt_waves_history *h, double omega, double zeta, const double *ts,
                           size_t n_t, double *y, double *yd, double *ydd, double *yddd)
 {
-    return wt_osc_response_q(h, omega, zeta, ts, n_t, NULL, NULL, y, yd, ydd, yddd);
+    return wt__osc_response_q(h, omega, zeta, ts, n_t, NULL, NULL, y, yd, ydd, yddd);
 }
 
-wt_status wt_osc_response_q(const wt_waves_history *h, double omega, double zeta, const double *ts, size_t n_t,
+wt_status wt__osc_response_q(const wt_waves_history *h, double omega, double zeta, const double *ts, size_t n_t,
                             const double *qs, const double *qds, double *y, double *yd, double *ydd, double *yddd)
 {
     if (!(omega >= 0) || !isfinite(omega) || !(zeta >= 0) || !isfinite(zeta) || check_times(h, ts, n_t) != WT_OK)
@@ -279,21 +279,21 @@ wt_status wt_osc_response_q(const wt_waves_history *h, double omega, double zeta
     for (size_t k = 0; k < n_t; k++) {
         double T = ts[k];
         while (walk_next(&w, T, k, &dt, &qa, &qb, &slot, &init)) {
-            if (init) wt_osc_step_init(&step[slot], omega, zeta, dt);
+            if (init) wt__osc_step_init(&step[slot], omega, zeta, dt);
             wt_osc_step_apply(&step[slot], qa, qb, &sy, &sv);
         }
         double yy = T < h->t[0] ? 0.0 : sy, vv = T < h->t[0] ? 0.0 : sv;
-        double q = qs ? qs[k] : wt_waves_history_eval(h, T);
+        double q = qs ? qs[k] : wt__waves_history_eval(h, T);
         double a = q - 2.0 * zeta * omega * vv - omega * omega * yy;
         if (y) y[k] = yy;
         if (yd) yd[k] = vv;
         if (ydd) ydd[k] = a;
-        if (yddd) yddd[k] = (qds ? qds[k] : wt_waves_history_slope(h, T)) - 2.0 * zeta * omega * a - omega * omega * vv;
+        if (yddd) yddd[k] = (qds ? qds[k] : wt__waves_history_slope(h, T)) - 2.0 * zeta * omega * a - omega * omega * vv;
     }
     return WT_OK;
 }
 
-void wt_lag_step_init(wt_lag_step *s, double lambda, double h)
+void wt__lag_step_init(wt_lag_step *s, double lambda, double h)
 {
     double x = lambda * h;
     s->h = h;
@@ -316,7 +316,7 @@ void wt_lag_step_init(wt_lag_step *s, double lambda, double h)
     }
 }
 
-wt_status wt_lag_response(const wt_waves_history *h, double lambda, const double *ts, size_t n_t, double *z)
+wt_status wt__lag_response(const wt_waves_history *h, double lambda, const double *ts, size_t n_t, double *z)
 {
     if (!isfinite(lambda) || check_times(h, ts, n_t) != WT_OK) return WT_EINVAL;
     wt_lag_step step[2];
@@ -327,7 +327,7 @@ wt_status wt_lag_response(const wt_waves_history *h, double lambda, const double
     for (size_t k = 0; k < n_t; k++) {
         double T = ts[k];
         while (walk_next(&w, T, k, &dt, &qa, &qb, &slot, &init)) {
-            if (init) wt_lag_step_init(&step[slot], lambda, dt);
+            if (init) wt__lag_step_init(&step[slot], lambda, dt);
             wt_lag_step_apply(&step[slot], qa, qb, &sz);
         }
         z[k] = T < h->t[0] ? 0.0 : sz;

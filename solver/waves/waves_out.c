@@ -13,7 +13,7 @@
 static const char *const standard_keys[] = {"r_m", "z_m", "theta_rad", "t_s", "u_m", "w_m", "sigma_rr_pa",
                                             "sigma_tt_pa", "sigma_zz_pa", "tau_rz_pa", NULL};
 
-void wt_waves_out_free(wt_waves_out *o)
+void wt__waves_out_free(wt_waves_out *o)
 {
     if (!o) return;
     for (size_t i = 0; i < o->n_stations; i++) {
@@ -53,7 +53,7 @@ void wt_waves_out_free(wt_waves_out *o)
     free(o);
 }
 
-void wt_waves_modes_init(wt_waves_modes *m)
+void wt__waves_modes_init(wt_waves_modes *m)
 {
     memset(m, 0, sizeof *m);
     m->present = 1;
@@ -64,14 +64,14 @@ void wt_waves_modes_init(wt_waves_modes *m)
     m->tolerance = m->travel_time = m->collocation_step = m->change = m->relative_change = NAN;
 }
 
-double *wt_waves_copy(const double *x, size_t n)
+double *wt__waves_copy(const double *x, size_t n)
 {
     double *c = malloc((n ? n : 1) * sizeof *c);
     if (c && n) memcpy(c, x, n * sizeof *c);
     return c;
 }
 
-wt_status wt_waves_out_create(const wt_waves_spec *s, wt_waves_out **out)
+wt_status wt__waves_out_create(const wt_waves_spec *s, wt_waves_out **out)
 {
     *out = NULL;
     wt_waves_out *o = calloc(1, sizeof *o);
@@ -81,7 +81,7 @@ wt_status wt_waves_out_create(const wt_waves_spec *s, wt_waves_out **out)
     o->t = malloc(n * sizeof *o->t);
     o->stations = calloc(s->n_stations, sizeof *o->stations);
     if (!o->t || (s->n_stations && !o->stations)) {
-        wt_waves_out_free(o);
+        wt__waves_out_free(o);
         return WT_ENOMEM;
     }
     o->n_stations = s->n_stations;
@@ -95,7 +95,7 @@ wt_status wt_waves_out_create(const wt_waves_spec *s, wt_waves_out **out)
         for (size_t k = 0; k < sizeof arr / sizeof arr[0]; k++) {
             *arr[k] = calloc(n, sizeof(double));
             if (!*arr[k]) {
-                wt_waves_out_free(o);
+                wt__waves_out_free(o);
                 return WT_ENOMEM;
             }
         }
@@ -104,7 +104,7 @@ wt_status wt_waves_out_create(const wt_waves_spec *s, wt_waves_out **out)
     return WT_OK;
 }
 
-wt_status wt_waves_out_add_series(wt_waves_out *o, size_t i, const char *key, double **v)
+wt_status wt__waves_out_add_series(wt_waves_out *o, size_t i, const char *key, double **v)
 {
     if (v) *v = NULL;
     if (!o || i >= o->n_stations || !key || !key[0] || strlen(key) >= WT_WAVES_KEY_MAX) return WT_EINVAL;
@@ -123,7 +123,7 @@ wt_status wt_waves_out_add_series(wt_waves_out *o, size_t i, const char *key, do
     return WT_OK;
 }
 
-wt_status wt_waves_out_set_frequencies(wt_waves_out *o, const double *hz, size_t n)
+wt_status wt__waves_out_set_frequencies(wt_waves_out *o, const double *hz, size_t n)
 {
     double *f = NULL;
     if (n) {

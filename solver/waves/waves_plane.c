@@ -221,7 +221,7 @@ static void shoot(const wt_radial *s, double omega, double *uo, double *po, long
     if (tiny_o) *tiny_o = snapped_end;
 }
 
-double wt_radial_prufer(const wt_radial *s, double omega)
+double wt__radial_prufer(const wt_radial *s, double omega)
 {
     if (!(omega > 0)) return s->phi0;
     double u, P, tiny;
@@ -233,15 +233,15 @@ double wt_radial_prufer(const wt_radial *s, double omega)
     return Z * M_PI + frac;
 }
 
-long wt_radial_count_below(const wt_radial *s, double omega)
+long wt__radial_count_below(const wt_radial *s, double omega)
 {
-    double phi = wt_radial_prufer(s, omega);
+    double phi = wt__radial_prufer(s, omega);
     /* m >= m1 with beta + m pi < phi */
     long mmax = (long)ceil((phi - s->beta) / M_PI) - 1;
     return mmax >= s->m1 ? mmax - s->m1 + 1 : 0;
 }
 
-double wt_radial_residual(const wt_radial *s, double omega)
+double wt__radial_residual(const wt_radial *s, double omega)
 {
     double u, P;
     long Z;
@@ -252,7 +252,7 @@ double wt_radial_residual(const wt_radial *s, double omega)
 
 /* ---------------------------------------------------------------- creation */
 
-wt_status wt_radial_create(const wt_radial_def *d, wt_radial **out, wt_error *err)
+wt_status wt__radial_create(const wt_radial_def *d, wt_radial **out, wt_error *err)
 {
     *out = NULL;
     if (!d || d->n_layers < 1 || !d->layers || !(d->r_inner > 0))
@@ -275,7 +275,7 @@ wt_status wt_radial_create(const wt_radial_def *d, wt_radial **out, wt_error *er
         const wt_radial_layer_def *g = &d->layers[i];
         layer *L = &s->ly[i];
         if (!(g->r_outer > ra) || !(g->E > 0) || !(g->density > 0) || !(g->poisson > -1 && g->poisson < 0.5)) {
-            wt_radial_free(s);
+            wt__radial_free(s);
             return wt_error_set(err, WT_EINVAL, "/waves", "radial model: segment %zu is invalid", i);
         }
         L->ra = ra;
@@ -365,7 +365,7 @@ wt_status wt_radial_create(const wt_radial_def *d, wt_radial **out, wt_error *er
     return WT_OK;
 }
 
-void wt_radial_free(wt_radial *s)
+void wt__radial_free(wt_radial *s)
 {
     if (!s) return;
     free(s->ly);
@@ -377,12 +377,12 @@ void wt_radial_free(wt_radial *s)
     free(s);
 }
 
-size_t wt_radial_n_modes(const wt_radial *s) { return s->n; }
-double wt_radial_omega(const wt_radial *s, size_t j) { return j < s->n ? s->omega[j] : NAN; }
-double wt_radial_norm(const wt_radial *s, size_t j) { return j < s->n ? s->norm[j] : NAN; }
-double wt_radial_participation(const wt_radial *s, size_t j) { return j < s->n ? s->na[j] : NAN; }
-double wt_radial_speed(const wt_radial *s, size_t i) { return i < s->nl ? s->ly[i].c : NAN; }
-double wt_radial_travel_time(const wt_radial *s) { return s->tau; }
+size_t wt__radial_n_modes(const wt_radial *s) { return s->n; }
+double wt__radial_omega(const wt_radial *s, size_t j) { return j < s->n ? s->omega[j] : NAN; }
+double wt__radial_norm(const wt_radial *s, size_t j) { return j < s->n ? s->norm[j] : NAN; }
+double wt__radial_participation(const wt_radial *s, size_t j) { return j < s->n ? s->na[j] : NAN; }
+double wt__radial_speed(const wt_radial *s, size_t i) { return i < s->nl ? s->ly[i].c : NAN; }
+double wt__radial_travel_time(const wt_radial *s) { return s->tau; }
 
 /* ---------------------------------------------------------------- modes */
 
@@ -394,7 +394,7 @@ struct target {
 static double g_fn(double omega, void *p)
 {
     const struct target *t = p;
-    return wt_radial_prufer(t->s, omega) - t->phi;
+    return wt__radial_prufer(t->s, omega) - t->phi;
 }
 
 static wt_status grow(wt_radial *s, size_t n)
@@ -481,7 +481,7 @@ static wt_status refine(const struct target *tg, double lo, double glo, double h
     return WT_ENOCONV;
 }
 
-wt_status wt_radial_solve_modes(wt_radial *s, size_t n)
+wt_status wt__radial_solve_modes(wt_radial *s, size_t n)
 {
     if (n <= s->n) return WT_OK;
     wt_status st = grow(s, n);
@@ -522,7 +522,7 @@ wt_status wt_radial_solve_modes(wt_radial *s, size_t n)
     return st;
 }
 
-/* wt_radial_solve_modes() in steps of 16 modes with the cancel flag polled between them:
+/* wt__radial_solve_modes() in steps of 16 modes with the cancel flag polled between them:
  * a segmented cylinder costs a shot through every layer per root evaluation, and thousands
  * of new modes found in one call kept a cancelled job running for a tenth of a second. */
 static wt_status solve_modes_polled(wt_radial *s, size_t n, wt_progress *pg)
@@ -530,7 +530,7 @@ static wt_status solve_modes_polled(wt_radial *s, size_t n, wt_progress *pg)
     wt_status st = WT_OK;
     for (size_t m = s->n; st == WT_OK && m < n;) {
         m = m + 16 < n ? m + 16 : n;
-        st = wt_radial_solve_modes(s, m);
+        st = wt__radial_solve_modes(s, m);
         if (st == WT_OK) st = wt_progress_check(pg);
     }
     return st;
@@ -545,7 +545,7 @@ static size_t layer_at(const wt_radial *s, double r)
     return i;
 }
 
-void wt_radial_mode(const wt_radial *s, size_t j, double r, double *phi, double *dphi)
+void wt__radial_mode(const wt_radial *s, size_t j, double r, double *phi, double *dphi)
 {
     size_t i = layer_at(s, r);
     const layer *L = &s->ly[i];
@@ -561,7 +561,7 @@ void wt_radial_mode(const wt_radial *s, size_t j, double r, double *phi, double 
     }
 }
 
-void wt_radial_static(const wt_radial *s, double r, double *us, double *dus)
+void wt__radial_static(const wt_radial *s, double r, double *us, double *dus)
 {
     const layer *L = &s->ly[layer_at(s, r)];
     if (s->kind == WT_RADIAL_SHEAR) {
@@ -574,7 +574,7 @@ void wt_radial_static(const wt_radial *s, double r, double *us, double *dus)
     }
 }
 
-void wt_radial_stress(const wt_radial *s, double r, double u, double du, double *srr, double *stt, double *szz,
+void wt__radial_stress(const wt_radial *s, double r, double u, double du, double *srr, double *stt, double *szz,
                       double *trz)
 {
     const layer *L = &s->ly[layer_at(s, r)];
@@ -598,7 +598,7 @@ static int is_axial(wt_waves_load_kind k)
     return k == WT_LOAD_SHEAR || k == WT_LOAD_AXIAL_VELOCITY || k == WT_LOAD_AXIAL_DISPLACEMENT;
 }
 
-/* Scratch of wt_radial_response (n_t samples each): the oscillator response and its three
+/* Scratch of wt__radial_response (n_t samples each): the oscillator response and its three
  * derivatives, F1, F2, q, q', z3, z4, z5, a, a', b (the stress amplitude), and per station the
  * sums of a phi, a phi', a_dot phi, b phi, b phi'. */
 typedef struct resp_buf {
@@ -637,15 +637,15 @@ static wt_status resp_setup(resp_buf *r, const wt_radial *s, const wt_radial_loa
     for (size_t i = 0; i < sizeof slot / sizeof *slot; i++) *slot[i] = buf + i * n_t;
     const wt_waves_history *hist = ld->history;
     for (size_t k = 0; k < n_t; k++) {
-        r->F1[k] = wt_waves_history_integral(hist, 1, t[k]);
-        r->F2[k] = wt_waves_history_integral(hist, 2, t[k]);
-        r->qv[k] = wt_waves_history_eval(hist, t[k]);
-        r->qd[k] = wt_waves_history_slope(hist, t[k]);
+        r->F1[k] = wt__waves_history_integral(hist, 1, t[k]);
+        r->F2[k] = wt__waves_history_integral(hist, 2, t[k]);
+        r->qv[k] = wt__waves_history_eval(hist, t[k]);
+        r->qd[k] = wt__waves_history_slope(hist, t[k]);
     }
     /* Mode-independent relaxations: the creep under a traction (z4), the stress relaxation under
      * a prescribed motion (z5). */
-    if (r->exact && r->trac) return wt_lag_response(hist, r->s4, t, n_t, r->z4);
-    if (r->exact && !r->trac) return wt_lag_response(hist, r->s5, t, n_t, r->z5);
+    if (r->exact && r->trac) return wt__lag_response(hist, r->s4, t, n_t, r->z4);
+    if (r->exact && !r->trac) return wt__lag_response(hist, r->s5, t, n_t, r->z5);
     return WT_OK;
 }
 
@@ -657,7 +657,7 @@ static wt_status mode_damping(const wt_radial *s, const wt_radial_load *ld, size
     *wbar = *wr = s->omega[j];
     *zeta = *wi = 0.0;
     if (!ld->viscoelastic) return WT_OK;
-    wt_status st = wt_sls_omega(s->omega[j], ld->tau_sigma, ld->tau_epsilon, ld->method == WT_SLS_DAMPED_EQ34, wr, wi);
+    wt_status st = wt__sls_omega(s->omega[j], ld->tau_sigma, ld->tau_epsilon, ld->method == WT_SLS_DAMPED_EQ34, wr, wi);
     if (st != WT_OK) return wt_error_set(err, st, "/waves/material/viscoelastic", "no damped eigenvalue for mode %zu", j);
     *wbar = hypot(*wr, *wi);
     *zeta = *wi / *wbar;
@@ -681,9 +681,9 @@ static wt_status mode_amplitudes_exact(resp_buf *r, const wt_radial *s, const wt
         return wt_error_set(err, WT_ESOLVER, "/waves/material/viscoelastic",
                             "mode %zu: relaxation roots not simple and negative", j);
     int pw = r->vel ? 1 : 2;
-    wt_sls_pf g = wt_sls_fractions(w2, r->te, r->ts, wr, wi, s3, pw, r->trac ? 2 : 1, 0, r->trac);
-    wt_sls_pf gb = wt_sls_fractions(w2, r->te, r->ts, wr, wi, s3, pw, r->trac ? 1 : 0, r->trac ? 0 : 1, 0);
-    wt_status st = wt_lag_response(hist, s3, t, r->n_t, r->z3);
+    wt_sls_pf g = wt__sls_fractions(w2, r->te, r->ts, wr, wi, s3, pw, r->trac ? 2 : 1, 0, r->trac);
+    wt_sls_pf gb = wt__sls_fractions(w2, r->te, r->ts, wr, wi, s3, pw, r->trac ? 1 : 0, r->trac ? 0 : 1, 0);
+    wt_status st = wt__lag_response(hist, s3, t, r->n_t, r->z3);
     if (st != WT_OK) return st;
     const double *y = r->y, *yd = r->yd, *ydd = r->ydd, *qv = r->qv, *qd = r->qd, *z3 = r->z3, *z4 = r->z4;
     for (size_t k = 0; k < r->n_t; k++) {
@@ -720,7 +720,7 @@ static void accumulate_stations(resp_buf *r, const wt_radial *s, size_t j, const
     const double *bs = r->exact ? r->b : r->a;
     for (size_t i = 0; i < n_h; i++) {
         double ph, dph;
-        wt_radial_mode(s, j, h[i].r, &ph, &dph);
+        wt__radial_mode(s, j, h[i].r, &ph, &dph);
         double *su = r->acc + 5 * i * n_t, *sd = su + n_t, *sv = sd + n_t, *sb = sv + n_t, *sbd = sb + n_t;
         for (size_t k = 0; k < n_t; k++) {
             su[k] += r->a[k] * ph;
@@ -739,7 +739,7 @@ static wt_status add_mode(resp_buf *r, const wt_radial *s, const wt_radial_load 
     double wbar, zeta, wr, wi;
     wt_status st = mode_damping(s, ld, j, &wbar, &zeta, &wr, &wi, err);
     if (st != WT_OK) return st;
-    st = wt_osc_response_q(ld->history, wbar, zeta, t, r->n_t, r->qv, r->qd, r->y, r->yd, r->ydd, r->yddd);
+    st = wt__osc_response_q(ld->history, wbar, zeta, t, r->n_t, r->qv, r->qd, r->y, r->yd, r->ydd, r->yddd);
     if (st != WT_OK) return wt_error_set(err, st, "/waves", "modal integration failed");
     double cA = -s->na[j] / s->norm[j], cQ = -s->qj[j] / s->norm[j];
     if (r->exact) {
@@ -760,7 +760,7 @@ static void station_histories(const resp_buf *r, const wt_radial *s, wt_radial_h
     const double *F1 = r->F1, *F2 = r->F2, *qv = r->qv, *qd = r->qd, *z4 = r->z4, *z5 = r->z5;
     for (size_t i = 0; i < n_h; i++) {
         double us, dus;
-        wt_radial_static(s, h[i].r, &us, &dus);
+        wt__radial_static(s, h[i].r, &us, &dus);
         const double *su = r->acc + 5 * i * n_t, *sv = su + 2 * n_t, *sb = sv + n_t, *sbd = sb + n_t;
         for (size_t k = 0; k < n_t; k++) {
             /* static drive of the displacement (D, D') and of the stress (Ds) */
@@ -781,7 +781,7 @@ static void station_histories(const resp_buf *r, const wt_radial *s, wt_radial_h
                 v += s->a0 * A * F1[k];
             }
             double srr, stt, szz, trz;
-            wt_radial_stress(s, h[i].r, ub, dub, &srr, &stt, &szz, &trz);
+            wt__radial_stress(s, h[i].r, ub, dub, &srr, &stt, &szz, &trz);
             if (h[i].disp) h[i].disp[k] = u;
             if (h[i].vel) h[i].vel[k] = v;
             if (h[i].srr) h[i].srr[k] = srr;
@@ -792,7 +792,7 @@ static void station_histories(const resp_buf *r, const wt_radial *s, wt_radial_h
     }
 }
 
-wt_status wt_radial_response(wt_radial *s, const wt_radial_load *ld, size_t n_modes, const double *t, size_t n_t,
+wt_status wt__radial_response(wt_radial *s, const wt_radial_load *ld, size_t n_modes, const double *t, size_t n_t,
                              wt_radial_hist *h, size_t n_h, wt_progress *pg)
 {
     wt_error *err = wt_progress_error(pg);
@@ -820,7 +820,7 @@ wt_status wt_radial_response(wt_radial *s, const wt_radial_load *ld, size_t n_mo
 
 /* ---------------------------------------------------------------- mixed conditions */
 
-wt_status wt_radial_mixed(wt_radial *s, const wt_radial_load *ld, double t_release, double dt, size_t n_modes,
+wt_status wt__radial_mixed(wt_radial *s, const wt_radial_load *ld, double t_release, double dt, size_t n_modes,
                           const double *t, size_t n_t, wt_radial_hist *h, size_t n_h, double *p_bore, wt_progress *pg)
 {
     wt_error *err = wt_progress_error(pg);
@@ -851,18 +851,18 @@ wt_status wt_radial_mixed(wt_radial *s, const wt_radial_load *ld, double t_relea
     double *cq = mem, *q = cq + nm, *qd = q + nm, *phb = qd + nm, *w2 = phb + nm, *ph = w2 + nm, *dph = ph + nm * n_h;
     double *us = dph + nm * n_h, *dus = us + n_h, *prev = dus + n_h, *cur = prev + nv;
     double usb, dusb, coef = 0;
-    wt_radial_static(s, s->rp, &usb, &dusb);
+    wt__radial_static(s, s->rp, &usb, &dusb);
     coef = usb;
     for (size_t i = 0; i < nm; i++) {
         double d;
         cq[i] = s->na[i] / s->norm[i];
         w2[i] = s->omega[i] * s->omega[i];
-        wt_radial_mode(s, i, s->rp, &phb[i], &d);
-        wt_osc_step_init(&stp[i], s->omega[i], 0.0, dt);
+        wt__radial_mode(s, i, s->rp, &phb[i], &d);
+        wt__osc_step_init(&stp[i], s->omega[i], 0.0, dt);
         coef += phb[i] * cq[i] * (w2[i] * stp[i].b1b - 1.0);
-        for (size_t k = 0; k < n_h; k++) wt_radial_mode(s, i, h[k].r, &ph[k * nm + i], &dph[k * nm + i]);
+        for (size_t k = 0; k < n_h; k++) wt__radial_mode(s, i, h[k].r, &ph[k * nm + i], &dph[k * nm + i]);
     }
-    for (size_t k = 0; k < n_h; k++) wt_radial_static(s, h[k].r, &us[k], &dus[k]);
+    for (size_t k = 0; k < n_h; k++) wt__radial_static(s, h[k].r, &us[k], &dus[k]);
     const double A = ld->amplitude;
     const int vel = ld->kind == WT_LOAD_RADIAL_VELOCITY;
     double P = 0.0; /* bore pressure at t_j, at rest at t = 0 */
@@ -883,7 +883,7 @@ wt_status wt_radial_mixed(wt_radial *s, const wt_radial_load *ld, double t_relea
         if ((j & 255) == 255 && (st = wt_progress_check(pg)) != WT_OK) break;
         double t1 = (double)(j + 1) * dt, Pn = 0.0;
         if (t1 <= t_release) { /* prescribed motion: the P(t_j+1) that puts the bore where it must be */
-            double target = A * (vel ? wt_waves_history_integral(ld->history, 1, t1) : wt_waves_history_eval(ld->history, t1));
+            double target = A * (vel ? wt__waves_history_integral(ld->history, 1, t1) : wt__waves_history_eval(ld->history, t1));
             double known = 0;
             for (size_t i = 0; i < nm; i++)
                 known += phb[i] * (stp[i].a11 * q[i] + stp[i].a12 * qd[i] + stp[i].b1a * cq[i] * w2[i] * P);
@@ -904,7 +904,7 @@ wt_status wt_radial_mixed(wt_radial *s, const wt_radial_load *ld, double t_relea
             double *c = cur + 5 * k;
             c[0] = u;
             c[1] = v;
-            wt_radial_stress(s, h[k].r, u, du, &c[2], &c[3], &c[4], NULL);
+            wt__radial_stress(s, h[k].r, u, du, &c[2], &c[3], &c[4], NULL);
         }
         cur[nv - 1] = P;
         /* outputs in (t_j, t_j+1]: linear between the grid values */
@@ -1044,7 +1044,7 @@ static wt_status add_profile(wt_radial *s, const wt_waves_spec *w, const wt_radi
         wt_radial_hist x = {rr[i], NULL, NULL, m, m + n_t, m + 2 * n_t, m + 3 * n_t};
         h[i] = x;
     }
-    wt_status st = wt_radial_response(s, ld, n_modes, o->t, n_t, h, np, pg);
+    wt_status st = wt__radial_response(s, ld, n_modes, o->t, n_t, h, np, pg);
     double area = 0;
     if (st == WT_OK) {
         for (size_t i = 0; i < np; i++) {
@@ -1072,9 +1072,9 @@ static wt_status add_profile(wt_radial *s, const wt_waves_spec *w, const wt_radi
             pp->n = np;
             pp->shear = shear;
             pp->area_above_threshold = area;
-            pp->r = wt_waves_copy(rr, np);
-            pp->pressure = wt_waves_copy(pk, np);
-            pp->stress = wt_waves_copy(pks, np);
+            pp->r = wt__waves_copy(rr, np);
+            pp->pressure = wt__waves_copy(pk, np);
+            pp->stress = wt__waves_copy(pks, np);
         }
         if (!pp || !pp->r || !pp->pressure || !pp->stress)
             st = wt_error_set(wt_progress_error(pg), WT_ENOMEM, "/waves", "out of memory");
@@ -1084,7 +1084,7 @@ static wt_status add_profile(wt_radial *s, const wt_waves_spec *w, const wt_radi
     return st;
 }
 
-wt_status wt_waves_plane_run(const wt_waves_spec *w, wt_progress *pg, wt_waves_out **out)
+wt_status wt__waves_plane_run(const wt_waves_spec *w, wt_progress *pg, wt_waves_out **out)
 {
     wt_error *err = wt_progress_error(pg);
     *out = NULL;
@@ -1098,9 +1098,9 @@ wt_status wt_waves_plane_run(const wt_waves_spec *w, wt_progress *pg, wt_waves_o
     wt_waves_out *o = NULL;
     hset cur = {0}, nxt = {0};
     wt_status st = def_of_spec(w, &d, &layers);
-    if (st == WT_OK) st = wt_radial_create(&d, &s, err);
+    if (st == WT_OK) st = wt__radial_create(&d, &s, err);
     free(layers);
-    if (st == WT_OK) st = wt_waves_out_create(w, &o);
+    if (st == WT_OK) st = wt__waves_out_create(w, &o);
     if (st == WT_OK) st = hset_alloc(&cur, w, (size_t)w->samples);
     if (st == WT_OK) st = hset_alloc(&nxt, w, (size_t)w->samples);
     if (st != WT_OK) {
@@ -1113,15 +1113,15 @@ wt_status wt_waves_plane_run(const wt_waves_spec *w, wt_progress *pg, wt_waves_o
     double change = NAN;
     if (w->modes[1] > 0) {
         n_modes = (size_t)w->modes[1];
-        st = wt_radial_response(s, &ld, n_modes, o->t, o->n_t, cur.h, cur.n_h, pg);
+        st = wt__radial_response(s, &ld, n_modes, o->t, o->n_t, cur.h, cur.n_h, pg);
     } else {
         size_t cap = WT_WAVES_MAX_MODES;
         while (cap * s->nl > MAX_STORE) cap /= 2;
         n_modes = AUTO_FIRST < cap ? AUTO_FIRST : cap;
-        st = wt_radial_response(s, &ld, n_modes, o->t, o->n_t, cur.h, cur.n_h, pg);
+        st = wt__radial_response(s, &ld, n_modes, o->t, o->n_t, cur.h, cur.n_h, pg);
         converged = 0;
         while (st == WT_OK && 2 * n_modes <= cap) {
-            st = wt_radial_response(s, &ld, 2 * n_modes, o->t, o->n_t, nxt.h, nxt.n_h, pg);
+            st = wt__radial_response(s, &ld, 2 * n_modes, o->t, o->n_t, nxt.h, nxt.n_h, pg);
             if (st != WT_OK) break;
             change = hset_change(&cur, &nxt);
             n_modes *= 2;
@@ -1142,7 +1142,7 @@ wt_status wt_waves_plane_run(const wt_waves_spec *w, wt_progress *pg, wt_waves_o
     for (size_t i = 0; i < w->n_stations && st == WT_OK; i++) {
         wt_waves_station_out *so = &o->stations[i];
         double *v = NULL;
-        st = wt_waves_out_add_series(o, i, shear ? "w_dot_mps" : "u_dot_mps", &v);
+        st = wt__waves_out_add_series(o, i, shear ? "w_dot_mps" : "u_dot_mps", &v);
         if (st != WT_OK) {
             wt_error_set(err, st, "/waves", "out of memory");
             break;
@@ -1169,12 +1169,12 @@ wt_status wt_waves_plane_run(const wt_waves_spec *w, wt_progress *pg, wt_waves_o
         }
         for (size_t j = 0; j < n_modes; j++) {
             double wr = s->omega[j], wi = 0;
-            if (ld.viscoelastic) wt_sls_omega(s->omega[j], ld.tau_sigma, ld.tau_epsilon, 0, &wr, &wi);
+            if (ld.viscoelastic) wt__sls_omega(s->omega[j], ld.tau_sigma, ld.tau_epsilon, 0, &wr, &wi);
             hz[j] = wr / (2 * M_PI);
             zeta[j] = wi / hypot(wr, wi);
         }
-        st = wt_waves_out_set_frequencies(o, hz, n_modes);
-        wt_waves_modes_init(&o->modes);
+        st = wt__waves_out_set_frequencies(o, hz, n_modes);
+        wt__waves_modes_init(&o->modes);
         o->modes.radial = (long)n_modes;
         o->modes.converged = converged;
         o->modes.tolerance = w->tolerance;
@@ -1182,7 +1182,7 @@ wt_status wt_waves_plane_run(const wt_waves_spec *w, wt_progress *pg, wt_waves_o
         o->modes.relative_change = change;
         if (ld.viscoelastic) {
             o->modes.n_damping = n_modes;
-            o->modes.damping_ratios = wt_waves_copy(zeta, n_modes);
+            o->modes.damping_ratios = wt__waves_copy(zeta, n_modes);
             if (!o->modes.damping_ratios) st = WT_ENOMEM;
         }
         o->n_wave_speed = s->nl;
@@ -1201,9 +1201,9 @@ wt_status wt_waves_plane_run(const wt_waves_spec *w, wt_progress *pg, wt_waves_o
 done:
     hset_free(&cur);
     hset_free(&nxt);
-    wt_radial_free(s);
+    wt__radial_free(s);
     if (st != WT_OK) {
-        wt_waves_out_free(o);
+        wt__waves_out_free(o);
         return st;
     }
     *out = o;

@@ -3,7 +3,7 @@
  * (appendix K, Eq. D1-D7), for a cylinder made of annular segments of constant properties
  * (appendix M section 3, Eq. 24-36). A homogeneous cylinder is the one-segment case.
  *
- * Used by wt_waves_plane_run() and, directly, by the validation programs and benchmarks.
+ * Used by wt__waves_plane_run() and, directly, by the validation programs and benchmarks.
  *
  * Within segment j the radial (or axial) displacement of a mode of frequency omega is
  *     u = c1 J_nu(k_j r) + c2 Y_nu(k_j r),  k_j = omega / c_j,  nu = 1 (radial) or 0 (shear),
@@ -55,47 +55,47 @@ typedef struct wt_radial wt_radial;
 /* Builds the segmented cylinder and its static solution (unit load at r_p). WT_EINVAL for
  * inconsistent definitions (radii not increasing, E or density not positive, nu outside
  * (-1, 0.5)), WT_ENOMEM. err may be NULL. */
-wt_status wt_radial_create(const wt_radial_def *d, wt_radial **out, wt_error *err);
-void wt_radial_free(wt_radial *s);
+wt_status wt__radial_create(const wt_radial_def *d, wt_radial **out, wt_error *err);
+void wt__radial_free(wt_radial *s);
 
 /* Makes sure the first n modes are known (appending to those found before). WT_ETOOBIG when
  * n times the number of layers exceeds the storage limit, WT_ESOLVER/WT_ENOCONV if a root
  * cannot be bracketed or refined (not expected), WT_ENOMEM. */
-wt_status wt_radial_solve_modes(wt_radial *s, size_t n);
-size_t wt_radial_n_modes(const wt_radial *s);
+wt_status wt__radial_solve_modes(wt_radial *s, size_t n);
+size_t wt__radial_n_modes(const wt_radial *s);
 /* Undamped (elastic) eigenfrequency of mode j, rad/s. */
-double wt_radial_omega(const wt_radial *s, size_t j);
+double wt__radial_omega(const wt_radial *s, size_t j);
 /* Modal integrals of mode j (density-weighted, per radian: int rho phi^2 r dr, etc.). */
-double wt_radial_norm(const wt_radial *s, size_t j);
-double wt_radial_participation(const wt_radial *s, size_t j); /* N_a = int rho u_s phi r dr */
+double wt__radial_norm(const wt_radial *s, size_t j);
+double wt__radial_participation(const wt_radial *s, size_t j); /* N_a = int rho u_s phi r dr */
 
 /* The Pruefer angle at r_o of the solution that satisfies the inner boundary condition at
  * frequency omega (rad/s) >= 0: continuous and strictly increasing in omega; eigenvalues are
  * where it equals beta + m pi (beta = pi/2 free, 0 fixed outer). */
-double wt_radial_prufer(const wt_radial *s, double omega);
+double wt__radial_prufer(const wt_radial *s, double omega);
 /* Number of eigenvalues in (0, omega) from the Pruefer angle (a Sturm count). The rigid-body
  * mode omega = 0 of the free-free pure-shear cylinder is not counted. */
-long wt_radial_count_below(const wt_radial *s, double omega);
+long wt__radial_count_below(const wt_radial *s, double omega);
 /* The outer boundary residual of the transfer-matrix shooting at omega (rad/s): sigma(r_o)
  * (free) or u(r_o) (fixed) of the solution started with unit u (traction inner) or unit
  * slope (displacement inner). For one segment its roots are those of the dispersion
  * determinant (C7) / (D7). Oscillatory and not normalised: for checks only. */
-double wt_radial_residual(const wt_radial *s, double omega);
+double wt__radial_residual(const wt_radial *s, double omega);
 
 /* Mode shape j at r (m): phi and d phi / dr. The segment holding r is the one with
  * r_a < r <= r_b (the first one for r = r_p). */
-void wt_radial_mode(const wt_radial *s, size_t j, double r, double *phi, double *dphi);
+void wt__radial_mode(const wt_radial *s, size_t j, double r, double *phi, double *dphi);
 /* Static solution for a unit load at r_p (unit pressure / unit traction / unit displacement):
  * us and d us / dr at r. */
-void wt_radial_static(const wt_radial *s, double r, double *us, double *dus);
+void wt__radial_static(const wt_radial *s, double r, double *us, double *dus);
 /* Stresses at r from u and du/dr (same segment rule): sigma_rr, sigma_tt, sigma_zz for the
  * radial kinds, tau_rz for shear (the others get 0). Any output may be NULL. */
-void wt_radial_stress(const wt_radial *s, double r, double u, double du, double *srr, double *stt, double *szz,
+void wt__radial_stress(const wt_radial *s, double r, double u, double du, double *srr, double *stt, double *szz,
                       double *trz);
 /* Wave speed of segment i (dilatational c_eps, c_sigma of Eq. C10, or c_s), m/s, and the
  * one-way travel time r_p -> r_o, s. */
-double wt_radial_speed(const wt_radial *s, size_t i);
-double wt_radial_travel_time(const wt_radial *s);
+double wt__radial_speed(const wt_radial *s, size_t i);
+double wt__radial_travel_time(const wt_radial *s);
 
 /* One load case on a wt_radial. */
 typedef struct wt_radial_load {
@@ -128,7 +128,7 @@ typedef struct wt_radial_hist {
  * static part, as the seed does. Body forces (shear_body_force) are elastic only.
  * n_t times t (non-decreasing), n_h stations. The load's inner condition must match the one
  * s was built for (WT_EINVAL otherwise). Polls pg for cancellation. */
-wt_status wt_radial_response(wt_radial *s, const wt_radial_load *ld, size_t n_modes, const double *t, size_t n_t,
+wt_status wt__radial_response(wt_radial *s, const wt_radial_load *ld, size_t n_modes, const double *t, size_t n_t,
                              wt_radial_hist *h, size_t n_h, wt_progress *pg);
 
 /* Mixed boundary conditions (appendix C): the bore of a cylinder built for a bore traction
@@ -140,8 +140,8 @@ wt_status wt_radial_response(wt_radial *s, const wt_radial_load *ld, size_t n_mo
  * piecewise-linear P, wt_osc_step). Station histories (disp, vel, srr, stt, szz; tau zero) at the
  * n_t non-decreasing times t, linear between grid points; p_bore (may be NULL, n_t values)
  * receives P, Pa. Errors: WT_EINVAL (wrong cylinder or load, bad step or times),
- * WT_EUNSUPPORTED (viscoelastic), the errors of wt_radial_solve_modes, WT_ENOMEM, WT_ECANCELED. */
-wt_status wt_radial_mixed(wt_radial *s, const wt_radial_load *ld, double t_release, double dt, size_t n_modes,
+ * WT_EUNSUPPORTED (viscoelastic), the errors of wt__radial_solve_modes, WT_ENOMEM, WT_ECANCELED. */
+wt_status wt__radial_mixed(wt_radial *s, const wt_radial_load *ld, double t_release, double dt, size_t n_modes,
                           const double *t, size_t n_t, wt_radial_hist *h, size_t n_h, double *p_bore, wt_progress *pg);
 
 #endif

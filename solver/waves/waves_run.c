@@ -9,24 +9,24 @@
  */
 #include "waves.h"
 
-wt_waves_model_fn wt_waves_model_for(const wt_waves_spec *s)
+wt_waves_model_fn wt__waves_model_for(const wt_waves_spec *s)
 {
     switch (s->model) {
     case WT_WAVES_PLANE_STRAIN:
-        if (s->inhomogeneity == WT_INHOM_CIRCUMFERENTIAL) return wt_waves_circ_run;
-        return s->load.release > 0 ? wt_waves_mixed_run : wt_waves_plane_run; /* NaN: no release */
+        if (s->inhomogeneity == WT_INHOM_CIRCUMFERENTIAL) return wt__waves_circ_run;
+        return s->load.release > 0 ? wt__waves_mixed_run : wt__waves_plane_run; /* NaN: no release */
     case WT_WAVES_PLANE_STRESS:
-    case WT_WAVES_PURE_SHEAR: return s->inhomogeneity == WT_INHOM_CIRCUMFERENTIAL ? NULL : wt_waves_plane_run;
-    case WT_WAVES_AXISYMMETRIC: return wt_waves_axisym_run;
-    case WT_WAVES_ACOUSTIC: return wt_waves_acoustic_run;
+    case WT_WAVES_PURE_SHEAR: return s->inhomogeneity == WT_INHOM_CIRCUMFERENTIAL ? NULL : wt__waves_plane_run;
+    case WT_WAVES_AXISYMMETRIC: return wt__waves_axisym_run;
+    case WT_WAVES_ACOUSTIC: return wt__waves_acoustic_run;
     default: return NULL;
     }
 }
 
-wt_status wt_waves_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **result)
+wt_status wt__waves_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **result)
 {
     *result = NULL;
-    wt_waves_model_fn fn = wt_waves_model_for(s);
+    wt_waves_model_fn fn = wt__waves_model_for(s);
     if (!fn)
         return wt_error_set(wt_progress_error(pg), WT_EUNSUPPORTED, "/waves/model",
                             "no wave model solves this combination of model and inhomogeneity");
@@ -34,7 +34,7 @@ wt_status wt_waves_run(const wt_waves_spec *s, wt_progress *pg, wt_waves_out **r
     wt_waves_out *out = NULL;
     wt_status st = fn(s, pg, &out);
     if (st != WT_OK) {
-        wt_waves_out_free(out);
+        wt__waves_out_free(out);
         if (wt_progress_error(pg) && wt_progress_error(pg)->status == WT_OK)
             wt_error_set(wt_progress_error(pg), st, "/waves", "%s", wt_strerror(st));
         return st;

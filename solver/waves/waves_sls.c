@@ -19,7 +19,7 @@
 #include <complex.h>
 #include <math.h>
 
-wt_status wt_sls_omega(double omega_o, double tau_sigma, double tau_epsilon, int seed_approx, double *omega_r,
+wt_status wt__sls_omega(double omega_o, double tau_sigma, double tau_epsilon, int seed_approx, double *omega_r,
                        double *omega_i)
 {
     double complex w;
@@ -60,7 +60,7 @@ static double complex sls_num(double complex x, double te, double ts, int p, int
     return v;
 }
 
-wt_sls_pf wt_sls_fractions(double w2, double te, double ts, double wr, double wi, double s3, int p, int m, int n, int d4)
+wt_sls_pf wt__sls_fractions(double w2, double te, double ts, double wr, double wi, double s3, int p, int m, int n, int d4)
 {
     double complex s1 = -wi + I * wr, x3 = s3, x4 = -1 / ts;
 #define CPOLY(x) (te * (x) * (x) * (x) + (x) * (x) + w2 * ts * (x) + w2)
@@ -80,7 +80,7 @@ wt_sls_pf wt_sls_fractions(double w2, double te, double ts, double wr, double wi
     return f;
 }
 
-wt_status wt_sls_traction_mode(double omega_o, const wt_waves_material *m, wt_sls_mode *out)
+wt_status wt__sls_traction_mode(double omega_o, const wt_waves_material *m, wt_sls_mode *out)
 {
     wt_sls_mode z = {.omega = omega_o, .zeta = 0.0, .s3 = 0.0};
     if (!(omega_o > 0) || !isfinite(omega_o)) return WT_EINVAL;
@@ -93,7 +93,7 @@ wt_status wt_sls_traction_mode(double omega_o, const wt_waves_material *m, wt_sl
     }
     double ts = m->tau_sigma, te = m->tau_epsilon, wr, wi;
     if (!(ts > te) || !(te > 0)) return WT_EINVAL;
-    wt_status st = wt_sls_omega(omega_o, ts, te, m->sls_method == WT_SLS_DAMPED_EQ34, &wr, &wi);
+    wt_status st = wt__sls_omega(omega_o, ts, te, m->sls_method == WT_SLS_DAMPED_EQ34, &wr, &wi);
     if (st != WT_OK) return st;
     double wbar = hypot(wr, wi);
     z.omega = wbar;
@@ -112,8 +112,8 @@ wt_status wt_sls_traction_mode(double omega_o, const wt_waves_material *m, wt_sl
     double s3 = -1.0 / te + 2.0 * wi, s4 = -1.0 / ts;
     if (!(s3 < 0) || fabs(s3 - s4) < 1e-9 * fabs(s4)) return WT_ESOLVER;
     z.s3 = s3;
-    wt_sls_pf ga = wt_sls_fractions(w2, te, ts, wr, wi, s3, 2, 2, 0, 1);
-    wt_sls_pf gb = wt_sls_fractions(w2, te, ts, wr, wi, s3, 2, 1, 0, 0);
+    wt_sls_pf ga = wt__sls_fractions(w2, te, ts, wr, wi, s3, 2, 2, 0, 1);
+    wt_sls_pf gb = wt__sls_fractions(w2, te, ts, wr, wi, s3, 2, 1, 0, 0);
     /* p1 (y' + wi y) - p2 y */
     z.c0 = -ga.c0 / w2;
     z.cy = -(ga.p1 * wi - ga.p2) / w2;

@@ -20,8 +20,8 @@ typedef struct elem {
 /* The load's prescribed quantity at the inner node: traction (Pa) or displacement (m). */
 static double drive(wt_waves_load_kind kind, double amp, const wt_waves_history *h, double t)
 {
-    if (kind == WT_LOAD_RADIAL_VELOCITY || kind == WT_LOAD_AXIAL_VELOCITY) return amp * wt_waves_history_integral(h, 1, t);
-    return amp * wt_waves_history_eval(h, t);
+    if (kind == WT_LOAD_RADIAL_VELOCITY || kind == WT_LOAD_AXIAL_VELOCITY) return amp * wt__waves_history_integral(h, 1, t);
+    return amp * wt__waves_history_eval(h, t);
 }
 
 /* Linear interpolation of element-centre values f at r, within the layer of the station. */

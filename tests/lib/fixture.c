@@ -18,5 +18,5 @@ wt_target *fixture_wall_on_blood(double wall)
     ts.layers[1].material = *wt_material_find("blood");
     ts.layers[1].thickness = INFINITY;
     wt_target *tg = NULL;
-    return wt_target_create(&ts, &tg, NULL) == WT_OK ? tg : NULL;
+    return wt__target_create(&ts, &tg, NULL) == WT_OK ? tg : NULL;
 }

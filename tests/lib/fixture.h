@@ -7,7 +7,7 @@
 
 /* A ventricle wall in the small: a slab of myocardium `wall` metres thick on a semi-infinite
  * blood cavity (library properties). NULL if the target cannot be built; free with
- * wt_target_free. */
+ * wt__target_free. */
 wt_target *fixture_wall_on_blood(double wall);
 
 #endif

@@ -1,6 +1,6 @@
 /* test_body.c - projectile geometry: mass properties against independent integrations, surface
  * elements (areas, sphere moments), key points, support function, tessellation and every error
- * path of wt_body_create. */
+ * path of wt__body_create. */
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <math.h>
@@ -31,7 +31,7 @@ static wt_body *make(const wt_body_spec *s)
 {
     wt_body *b = NULL;
     wt_error e = {0};
-    if (wt_body_create(s, &b, &e) != WT_OK) printf("# create failed: %s %s\n", e.path, e.message);
+    if (wt__body_create(s, &b, &e) != WT_OK) printf("# create failed: %s %s\n", e.path, e.message);
     return b;
 }
 
@@ -66,12 +66,12 @@ static double max_abs3(const double I[3][3])
 
 static void check_props(const wt_body *b, const props *want, double rtol, const char *what)
 {
-    wt_vec3 g = wt_body_center_of_mass(b);
+    wt_vec3 g = wt__body_center_of_mass(b);
     double I[3][3], scale_g = 0, scale_i = max_abs3(want->I);
     for (int k = 0; k < 3; k++) scale_g = fmax(scale_g, fabs(want->g[k]));
-    scale_g = fmax(scale_g, wt_body_bounding_radius(b));
-    wt_body_inertia(b, I);
-    CHECK_REL(wt_body_mass(b), want->m, rtol, "%s: mass", what);
+    scale_g = fmax(scale_g, wt__body_bounding_radius(b));
+    wt__body_inertia(b, I);
+    CHECK_REL(wt__body_mass(b), want->m, rtol, "%s: mass", what);
     CHECK_ABS(g.x, want->g[0], rtol * scale_g, "%s: centre of mass x", what);
     CHECK_ABS(g.y, want->g[1], rtol * scale_g, "%s: centre of mass y", what);
     CHECK_ABS(g.z, want->g[2], rtol * scale_g, "%s: centre of mass z", what);
@@ -155,7 +155,7 @@ static props polyhedron(const wt_body *b, int n, double rho)
     wt_mesh *m = NULL;
     props p;
     memset(&p, 0, sizeof p);
-    if (wt_body_tessellate(b, n, &m) != WT_OK) return p;
+    if (wt__body_tessellate(b, n, &m) != WT_OK) return p;
     double v, f[3], s[3][3];
     wt_mesh_volume_moments(m, NULL, &v, f, s);
     wt_mesh_free(m);
@@ -176,11 +176,11 @@ static props richardson(const wt_body *b, int n, double rho)
 static void check_faces(const wt_body *b, const char *what)
 {
     const wt_surface_element *el;
-    size_t n = wt_body_elements(b, &el), total = 0;
+    size_t n = wt__body_elements(b, &el), total = 0;
     double area = 0;
-    for (size_t f = 0; f < wt_body_face_count(b); f++) {
+    for (size_t f = 0; f < wt__body_face_count(b); f++) {
         size_t first, cnt;
-        wt_body_face_elements(b, (int)f, &first, &cnt);
+        wt__body_face_elements(b, (int)f, &first, &cnt);
         double s = 0;
         int same = 1;
         for (size_t i = first; i < first + cnt; i++) {
@@ -188,15 +188,15 @@ static void check_faces(const wt_body *b, const char *what)
             same &= el[i].face == (int)f && el[i].area > 0;
         }
         total += cnt;
-        area += wt_body_face_area(b, (int)f);
-        CHECK(same, "%s: face %s elements carry their face and a positive area", what, wt_body_face_name(b, (int)f));
-        CHECK_ABS(s, wt_body_face_area(b, (int)f), 1e-12 * wt_body_surface_area(b), "%s: face %s element areas sum to its area",
-                  what, wt_body_face_name(b, (int)f));
+        area += wt__body_face_area(b, (int)f);
+        CHECK(same, "%s: face %s elements carry their face and a positive area", what, wt__body_face_name(b, (int)f));
+        CHECK_ABS(s, wt__body_face_area(b, (int)f), 1e-12 * wt__body_surface_area(b), "%s: face %s element areas sum to its area",
+                  what, wt__body_face_name(b, (int)f));
     }
     CHECK(total == n, "%s: faces cover all %zu elements", what, n);
-    CHECK_REL(area, wt_body_surface_area(b), 1e-14, "%s: face areas sum to the surface area", what);
+    CHECK_REL(area, wt__body_surface_area(b), 1e-14, "%s: face areas sum to the surface area", what);
     int unit = 1, arms = 1;
-    wt_vec3 g = wt_body_center_of_mass(b);
+    wt_vec3 g = wt__body_center_of_mass(b);
     for (size_t i = 0; i < n; i++) {
         unit &= fabs(wt_v3_norm(el[i].n) - 1) < 1e-12;
         wt_vec3 r = wt_v3_sub(el[i].p, g), rxn = wt_v3_cross(r, el[i].n);
@@ -213,8 +213,8 @@ static void check_faces(const wt_body *b, const char *what)
         sn = wt_v3_axpy(el[i].area, el[i].n, sn);
         xn += el[i].area * wt_v3_dot(el[i].p, el[i].n);
     }
-    CHECK_ABS(wt_v3_norm(sn), 0, 2e-4 * wt_body_surface_area(b), "%s: element normals close (|sum n dS| / S)", what);
-    if (wt_body_volume(b) > 0) CHECK_REL(xn / 3, wt_body_volume(b), 1e-3, "%s: sum p.n dS / 3 = volume", what);
+    CHECK_ABS(wt_v3_norm(sn), 0, 2e-4 * wt__body_surface_area(b), "%s: element normals close (|sum n dS| / S)", what);
+    if (wt__body_volume(b) > 0) CHECK_REL(xn / 3, wt__body_volume(b), 1e-3, "%s: sum p.n dS / 3 = volume", what);
 }
 
 /* ---- tests -------------------------------------------------------------------------------- */
@@ -236,11 +236,11 @@ static void test_cut_cylinder(void)
     check_props(b, &r, 1e-8, "cut cylinder vs polyhedra (divergence theorem, Richardson 512/1024)");
     /* the acceptance tolerance, against the independent quadrature: 0.2 % */
     double I[3][3];
-    wt_body_inertia(b, I);
+    wt__body_inertia(b, I);
     CHECK_REL(I[1][1], q.I[1][1], 2e-3, "cut cylinder: Iyy within the 0.2 %% acceptance");
     /* seed appendix D: V = 10.753 and G = (1.723, 0.042, 0) are right (3 decimals) */
-    wt_vec3 g = wt_body_center_of_mass(b);
-    CHECK_ABS(wt_body_volume(b), 10.753, 5e-4, "cut cylinder: volume as seed appendix D (10.753)");
+    wt_vec3 g = wt__body_center_of_mass(b);
+    CHECK_ABS(wt__body_volume(b), 10.753, 5e-4, "cut cylinder: volume as seed appendix D (10.753)");
     CHECK_ABS(g.x, 1.723, 5e-4, "cut cylinder: Gx as seed appendix D (1.723)");
     CHECK_ABS(g.y, 0.042, 5e-4, "cut cylinder: Gy as seed appendix D (0.042)");
     /* products of inertia: the long side is +y and reaches further in +x, so ∫xy dm > 0 and the
@@ -248,17 +248,17 @@ static void test_cut_cylinder(void)
     CHECK(I[0][1] < 0, "cut cylinder: Ixy entry negative (-product, long side toward +y)");
     CHECK(I[0][2] == 0 && I[1][2] == 0, "cut cylinder: no products with z (symmetric in z)");
     check_faces(b, "cut cylinder");
-    CHECK_REL(wt_body_face_area(b, WT_FACE_CUT), M_PI / cos(30 * DEG), 1e-14, "cut cylinder: cut face area π a^2 / cos λ");
-    CHECK_REL(wt_body_face_area(b, WT_FACE_SIDE), 2 * M_PI * (4 - 2 * tan(30 * DEG)), 1e-14,
+    CHECK_REL(wt__body_face_area(b, WT_FACE_CUT), M_PI / cos(30 * DEG), 1e-14, "cut cylinder: cut face area π a^2 / cos λ");
+    CHECK_REL(wt__body_face_area(b, WT_FACE_SIDE), 2 * M_PI * (4 - 2 * tan(30 * DEG)), 1e-14,
               "cut cylinder: uncut side area 2π a short");
-    CHECK_REL(wt_body_face_area(b, WT_FACE_SIDE_CUT), 2 * M_PI * tan(30 * DEG), 1e-14,
+    CHECK_REL(wt__body_face_area(b, WT_FACE_SIDE_CUT), 2 * M_PI * tan(30 * DEG), 1e-14,
               "cut cylinder: cut side area 2π a^2 tan λ");
     const wt_surface_element *el;
-    size_t n = wt_body_elements(b, &el);
+    size_t n = wt__body_elements(b, &el);
     CHECK(n >= 1800 && n <= 2200, "cut cylinder: %zu elements for the default 2000", n);
     /* the cut-face elements lie on the cut plane x = l_m + y tan λ with its normal */
     size_t f0, nf;
-    wt_body_face_elements(b, WT_FACE_CUT, &f0, &nf);
+    wt__body_face_elements(b, WT_FACE_CUT, &f0, &nf);
     double worst = 0;
     for (size_t i = f0; i < f0 + nf; i++) {
         worst = fmax(worst, fabs(el[i].p.x - (4 - tan(30 * DEG) + el[i].p.y * tan(30 * DEG))));
@@ -266,7 +266,7 @@ static void test_cut_cylinder(void)
         worst = fmax(worst, fmax(0, el[i].p.y * el[i].p.y + el[i].p.z * el[i].p.z - 1));
     }
     CHECK_ABS(worst, 0, 1e-14, "cut cylinder: cut elements on the cut plane, inside the ellipse, normal (cos λ, -sin λ, 0)");
-    wt_body_face_elements(b, WT_FACE_SIDE_CUT, &f0, &nf);
+    wt__body_face_elements(b, WT_FACE_SIDE_CUT, &f0, &nf);
     worst = 0;
     for (size_t i = f0; i < f0 + nf; i++) {
         double h = 4 - tan(30 * DEG) + el[i].p.y * tan(30 * DEG);
@@ -276,18 +276,18 @@ static void test_cut_cylinder(void)
     CHECK_ABS(worst, 0, 1e-14, "cut cylinder: cut-side elements on the cylinder between the short side and the cut");
     /* key points of seed Figure 31 */
     const wt_vec3 *kp;
-    size_t nk = wt_body_key_points(b, &kp);
+    size_t nk = wt__body_key_points(b, &kp);
     CHECK(nk == 8, "cut cylinder: 8 key points (4 of Figure 31 + 4 for 3-D)");
     double ls = 4 - 2 * tan(30 * DEG);
     CHECK(kp[0].x == 4 && kp[0].y == 1 && kp[0].z == 0, "cut cylinder: key point tip (L, a, 0)");
     CHECK_ABS(kp[1].x, ls, 1e-15, "cut cylinder: key point short corner x");
     CHECK(kp[1].y == -1 && kp[2].x == 0 && kp[2].y == -1 && kp[3].x == 0 && kp[3].y == 1,
           "cut cylinder: key points short corner, base corners");
-    CHECK(strcmp(wt_body_key_point_name(b, 0), "tip") == 0 && wt_body_key_point_name(b, 8) == NULL,
+    CHECK(strcmp(wt__body_key_point_name(b, 0), "tip") == 0 && wt__body_key_point_name(b, 8) == NULL,
           "cut cylinder: key point names");
     /* support function vs the vertices of a fine inscribed polyhedron */
     wt_mesh *m = NULL;
-    CHECK_STATUS(wt_body_tessellate(b, 2048, &m), WT_OK, "cut cylinder: tessellation with 2048 segments");
+    CHECK_STATUS(wt__body_tessellate(b, 2048, &m), WT_OK, "cut cylinder: tessellation with 2048 segments");
     if (m) {
         wt_vec3 dirs[4] = {wt_v3(1, 0.3, -0.2), wt_v3(-1, 0.1, 0.5), wt_v3(0.2, -1, 0.7), wt_v3(0, 0, 1)};
         for (int k = 0; k < 4; k++) {
@@ -295,24 +295,24 @@ static void test_cut_cylinder(void)
             double best = -INFINITY;
             for (size_t i = 0; i < m->n_vertices; i++)
                 best = fmax(best, d.x * m->vertices[i][0] + d.y * m->vertices[i][1] + d.z * m->vertices[i][2]);
-            double sup = wt_body_support(b, d, &pt);
+            double sup = wt__body_support(b, d, &pt);
             CHECK(sup >= best - 1e-13 && sup - best < 5e-6, "cut cylinder: support along direction %d (%.9g vs polyhedron %.9g)",
                   k, sup, best);
             CHECK_ABS(wt_v3_dot(pt, d), sup, 1e-13, "cut cylinder: support point reaches it (direction %d)", k);
         }
         double rmax = 0;
-        wt_vec3 gg = wt_body_center_of_mass(b);
+        wt_vec3 gg = wt__body_center_of_mass(b);
         for (size_t i = 0; i < m->n_vertices; i++)
             rmax = fmax(rmax, hypot(hypot(m->vertices[i][0] - gg.x, m->vertices[i][1] - gg.y), m->vertices[i][2] - gg.z));
-        CHECK(wt_body_bounding_radius(b) >= rmax - 1e-13 && wt_body_bounding_radius(b) - rmax < 1e-5,
-              "cut cylinder: bounding radius %.9g vs polyhedron %.9g", wt_body_bounding_radius(b), rmax);
+        CHECK(wt__body_bounding_radius(b) >= rmax - 1e-13 && wt__body_bounding_radius(b) - rmax < 1e-5,
+              "cut cylinder: bounding radius %.9g vs polyhedron %.9g", wt__body_bounding_radius(b), rmax);
         wt_mesh_free(m);
     }
-    CHECK_REL(wt_body_presented_diameter(b), 2, 1e-15, "cut cylinder: presented diameter = diameter");
+    CHECK_REL(wt__body_presented_diameter(b), 2, 1e-15, "cut cylinder: presented diameter = diameter");
     /* principal axes and the inverse */
     double mom[3], inv[3][3];
     wt_vec3 ax[3];
-    CHECK_STATUS(wt_body_principal(b, mom, ax), WT_OK, "cut cylinder: principal axes");
+    CHECK_STATUS(wt__body_principal(b, mom, ax), WT_OK, "cut cylinder: principal axes");
     double worst_r = 0;
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
@@ -323,7 +323,7 @@ static void test_cut_cylinder(void)
     CHECK_ABS(worst_r, 0, 1e-13 * max_abs3(I), "cut cylinder: sum of λ v v' rebuilds the inertia");
     CHECK(mom[0] <= mom[1] && mom[1] <= mom[2], "cut cylinder: principal moments ascending");
     CHECK_ABS(wt_v3_dot(wt_v3_cross(ax[0], ax[1]), ax[2]), 1, 1e-13, "cut cylinder: principal axes right-handed");
-    wt_body_inertia_inverse(b, inv);
+    wt__body_inertia_inverse(b, inv);
     double wi = 0;
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
@@ -339,12 +339,12 @@ static void test_cut_cylinder(void)
     wt_body *b2 = make(&s2);
     if (b2) {
         double I2[3][3];
-        wt_body_inertia(b2, I2);
-        CHECK_REL(wt_body_get_spec(b2)->cut_angle, 30 * DEG, 1e-14, "cut cylinder from short_length: cut angle resolved");
+        wt__body_inertia(b2, I2);
+        CHECK_REL(wt__body_get_spec(b2)->cut_angle, 30 * DEG, 1e-14, "cut cylinder from short_length: cut angle resolved");
         CHECK_REL(I2[1][1], I[1][1], 1e-13, "cut cylinder from short_length: same inertia");
     }
-    wt_body_free(b2);
-    wt_body_free(b);
+    wt__body_free(b2);
+    wt__body_free(b);
 }
 
 static void test_wedges(void)
@@ -357,32 +357,32 @@ static void test_wedges(void)
     s.density = 7850;
     wt_body *b = make(&s);
     if (b) {
-        CHECK_ABS(wt_body_mass(b) * 1e3, 4.09, 0.005, ".30 wedge in steel (7850 kg/m3): 4.09 g (got %.4f g)", wt_body_mass(b) * 1e3);
+        CHECK_ABS(wt__body_mass(b) * 1e3, 4.09, 0.005, ".30 wedge in steel (7850 kg/m3): 4.09 g (got %.4f g)", wt__body_mass(b) * 1e3);
         double a = 0.15 * WT_INCH;
-        CHECK_REL(wt_body_volume(b), M_PI * a * a * 0.45 * WT_INCH, 1e-14, ".30 wedge: volume π a^2 (long + short)/2");
+        CHECK_REL(wt__body_volume(b), M_PI * a * a * 0.45 * WT_INCH, 1e-14, ".30 wedge: volume π a^2 (long + short)/2");
         props r = richardson(b, 512, 7850);
         check_props(b, &r, 1e-8, ".30 wedge vs polyhedra");
         props q = cut_cylinder_by_quadrature(a, 0.6 * WT_INCH, 45 * DEG, 7850);
         check_props(b, &q, 1e-10, ".30 wedge vs nested quadrature");
         check_faces(b, ".30 wedge");
     }
-    wt_body_free(b);
+    wt__body_free(b);
     /* the full wedge of seed §2.2.3 (7 mm, 45 deg, 8.0 g/cc): the seed's 1.07757 g */
     s.diameter = 7e-3;
     s.length = 7e-3;
     s.density = 8000;
     b = make(&s);
     if (b) {
-        CHECK_ABS(wt_body_mass(b) * 1e3, 1.07757, 5e-6, "full 7 mm wedge: seed §2.2.3 mass 1.07757 g");
-        CHECK(wt_body_face_area(b, WT_FACE_SIDE) == 0, "full wedge: no uncut side");
+        CHECK_ABS(wt__body_mass(b) * 1e3, 1.07757, 5e-6, "full 7 mm wedge: seed §2.2.3 mass 1.07757 g");
+        CHECK(wt__body_face_area(b, WT_FACE_SIDE) == 0, "full wedge: no uncut side");
         size_t f0, nf;
-        wt_body_face_elements(b, WT_FACE_SIDE, &f0, &nf);
+        wt__body_face_elements(b, WT_FACE_SIDE, &f0, &nf);
         CHECK(nf == 0, "full wedge: no uncut-side elements");
         props r = richardson(b, 512, 8000);
         check_props(b, &r, 1e-8, "full wedge vs polyhedra (tessellation closes at the edge)");
         check_faces(b, "full wedge");
     }
-    wt_body_free(b);
+    wt__body_free(b);
 }
 
 static void test_sphere(void)
@@ -393,17 +393,17 @@ static void test_sphere(void)
     wt_body *b = make(&s);
     if (!b) return;
     double r = 0.125 * WT_INCH, I[3][3];
-    wt_body_inertia(b, I);
+    wt__body_inertia(b, I);
     CHECK_REL(I[0][0], 0.4 * 1.04e-3 * r * r, 1e-14, "sphere: I = 2/5 m r^2");
     CHECK(I[0][1] == 0 && I[1][2] == 0 && I[1][1] == I[0][0] && I[2][2] == I[0][0], "sphere: isotropic, diagonal");
-    CHECK_REL(wt_body_density(b), 1.04e-3 / (4.0 / 3.0 * M_PI * r * r * r), 1e-14, "sphere: density from mass");
-    props p = richardson(b, 512, wt_body_density(b));
+    CHECK_REL(wt__body_density(b), 1.04e-3 / (4.0 / 3.0 * M_PI * r * r * r), 1e-14, "sphere: density from mass");
+    props p = richardson(b, 512, wt__body_density(b));
     check_props(b, &p, 1e-7, "sphere vs polyhedra");
     check_faces(b, "sphere");
-    CHECK_REL(wt_body_presented_diameter(b), 0.25 * WT_INCH, 1e-15, "sphere: presented diameter");
-    CHECK_REL(wt_body_bounding_radius(b), r, 1e-15, "sphere: bounding radius");
-    CHECK_REL(wt_body_support(b, wt_v3(0, 3, 4), NULL), 5 * r, 1e-15, "sphere: support of (0, 3, 4) = 5 r");
-    wt_body_free(b);
+    CHECK_REL(wt__body_presented_diameter(b), 0.25 * WT_INCH, 1e-15, "sphere: presented diameter");
+    CHECK_REL(wt__body_bounding_radius(b), r, 1e-15, "sphere: bounding radius");
+    CHECK_REL(wt__body_support(b, wt_v3(0, 3, 4), NULL), 5 * r, 1e-15, "sphere: support of (0, 3, 4) = 5 r");
+    wt__body_free(b);
     /* the moments of the sphere-consistent area law: over the front hemisphere (n.d > 0),
      * ∫ (n.d)^k dS / S_r = 1, 2/3, 1/2 for k = 1, 2, 3 (S_r = π r^2), along the axis and along an
      * oblique direction; errors shrink with the element count */
@@ -415,7 +415,7 @@ static void test_sphere(void)
         b = make(&s);
         if (!b) return;
         const wt_surface_element *el;
-        size_t n = wt_body_elements(b, &el);
+        size_t n = wt__body_elements(b, &el);
         CHECK(fabs((double)n - counts[c]) < 0.1 * counts[c], "sphere: %zu elements for %ld requested", n, counts[c]);
         wt_vec3 dirs[2] = {wt_v3(1, 0, 0), wt_v3_unit(wt_v3(1, 2, 3))};
         for (int d = 0; d < 2; d++) {
@@ -438,7 +438,7 @@ static void test_sphere(void)
                 err_prev[d][k] = e;
             }
         }
-        wt_body_free(b);
+        wt__body_free(b);
     }
 }
 
@@ -452,25 +452,25 @@ static void test_cylinder(void)
     wt_body *b = make(&s);
     if (!b) return;
     double a = 0.125 * WT_INCH, L = 0.5 * WT_INCH, m = 3.12e-3, I[3][3];
-    wt_body_inertia(b, I);
+    wt__body_inertia(b, I);
     CHECK_REL(I[0][0], 0.5 * m * a * a, 1e-14, "cylinder: Ixx = m a^2 / 2");
     CHECK_REL(I[1][1], m * (a * a / 4 + L * L / 12), 1e-14, "cylinder: Iyy = m (a^2/4 + L^2/12)");
     CHECK_REL(I[2][2], I[1][1], 1e-15, "cylinder: Izz = Iyy");
-    CHECK_REL(wt_body_center_of_mass(b).x, L / 2, 1e-15, "cylinder: centre of mass at L/2");
-    props p = richardson(b, 512, wt_body_density(b));
+    CHECK_REL(wt__body_center_of_mass(b).x, L / 2, 1e-15, "cylinder: centre of mass at L/2");
+    props p = richardson(b, 512, wt__body_density(b));
     check_props(b, &p, 1e-8, "cylinder vs polyhedra");
     check_faces(b, "cylinder");
-    CHECK(strcmp(wt_body_face_name(b, WT_FACE_TOP), "top") == 0 && wt_body_face_name(b, 3) == NULL &&
-              wt_body_face_name(b, -1) == NULL,
+    CHECK(strcmp(wt__body_face_name(b, WT_FACE_TOP), "top") == 0 && wt__body_face_name(b, 3) == NULL &&
+              wt__body_face_name(b, -1) == NULL,
           "cylinder: face names, invalid face NULL");
-    CHECK(isnan(wt_body_face_area(b, 7)), "cylinder: invalid face area NaN");
+    CHECK(isnan(wt__body_face_area(b, 7)), "cylinder: invalid face area NaN");
     size_t f0 = 9, nf = 9;
-    wt_body_face_elements(b, 7, &f0, &nf);
+    wt__body_face_elements(b, 7, &f0, &nf);
     CHECK(f0 == 0 && nf == 0, "cylinder: invalid face has no elements");
-    CHECK_REL(wt_body_support(b, wt_v3(1, 0, 0), NULL), L, 1e-15, "cylinder: support along +x = L");
-    CHECK_REL(wt_body_support(b, wt_v3(-1, 1, 0), NULL), a, 1e-15, "cylinder: support along (-1, 1, 0) = a");
-    CHECK_REL(wt_body_bounding_radius(b), hypot(L / 2, a), 1e-15, "cylinder: bounding radius");
-    wt_body_free(b);
+    CHECK_REL(wt__body_support(b, wt_v3(1, 0, 0), NULL), L, 1e-15, "cylinder: support along +x = L");
+    CHECK_REL(wt__body_support(b, wt_v3(-1, 1, 0), NULL), a, 1e-15, "cylinder: support along (-1, 1, 0) = a");
+    CHECK_REL(wt__body_bounding_radius(b), hypot(L / 2, a), 1e-15, "cylinder: bounding radius");
+    wt__body_free(b);
 }
 
 /* mean |r - a| of the rim by a fine midpoint rule (independent of the body's root-based value) */
@@ -478,13 +478,13 @@ static double rim_mean_dev(const wt_body *b, double a)
 {
     enum { N = 1000000 };
     double s = 0;
-    for (int i = 0; i < N; i++) s += fabs(wt_body_disc_radius(b, 2 * M_PI * (i + 0.5) / N, NULL) - a);
+    for (int i = 0; i < N; i++) s += fabs(wt__body_disc_radius(b, 2 * M_PI * (i + 0.5) / N, NULL) - a);
     return s / N;
 }
 
 static double arc_fn(double phi, void *p)
 {
-    double dr, r = wt_body_disc_radius(p, phi, &dr);
+    double dr, r = wt__body_disc_radius(p, phi, &dr);
     return sqrt(r * r + dr * dr);
 }
 
@@ -499,8 +499,8 @@ static void test_disc(void)
     if (!b) return;
     double a = 5e-3;
     CHECK_REL(rim_mean_dev(b, a), 0.4e-3, 1e-6, "disc: mean |r - a| of the rim equals the amplitude δ");
-    double dr, r0 = wt_body_disc_radius(b, 0.3, &dr), h = 1e-6;
-    CHECK_REL(dr, (wt_body_disc_radius(b, 0.3 + h, NULL) - wt_body_disc_radius(b, 0.3 - h, NULL)) / (2 * h), 1e-7,
+    double dr, r0 = wt__body_disc_radius(b, 0.3, &dr), h = 1e-6;
+    CHECK_REL(dr, (wt__body_disc_radius(b, 0.3 + h, NULL) - wt__body_disc_radius(b, 0.3 - h, NULL)) / (2 * h), 1e-7,
               "disc: dr/dφ vs central difference");
     CHECK(r0 > a / 2 && r0 < 1.5 * a, "disc: rim radius within a/2 of the circle");
     props p = richardson(b, 1024, 7850);
@@ -511,17 +511,17 @@ static void test_disc(void)
     double perim, err;
     gsl_integration_qag(&F, 0, 2 * M_PI, 0, 1e-13, 1000, GSL_INTEG_GAUSS61, ws, &perim, &err);
     gsl_integration_workspace_free(ws);
-    CHECK_REL(wt_body_face_area(b, WT_FACE_RIM), perim * 1e-3, 1e-12, "disc: rim area = perimeter x thickness (adaptive GSL)");
-    CHECK_REL(wt_body_presented_area(b), wt_body_face_area(b, WT_FACE_FRONT), 1e-15, "disc: presented area = face area");
+    CHECK_REL(wt__body_face_area(b, WT_FACE_RIM), perim * 1e-3, 1e-12, "disc: rim area = perimeter x thickness (adaptive GSL)");
+    CHECK_REL(wt__body_presented_area(b), wt__body_face_area(b, WT_FACE_FRONT), 1e-15, "disc: presented area = face area");
     /* support along the axis: the front face */
-    CHECK_REL(wt_body_support(b, wt_v3(1, 0, 0), NULL), 0.5e-3, 1e-12, "disc: support along +x = t/2");
+    CHECK_REL(wt__body_support(b, wt_v3(1, 0, 0), NULL), 0.5e-3, 1e-12, "disc: support along +x = t/2");
     wt_mesh *m = NULL;
-    if (wt_body_tessellate(b, 4096, &m) == WT_OK) {
+    if (wt__body_tessellate(b, 4096, &m) == WT_OK) {
         wt_vec3 d = wt_v3_unit(wt_v3(0.2, -0.7, 0.4)), pt;
         double best = -INFINITY;
         for (size_t i = 0; i < m->n_vertices; i++)
             best = fmax(best, d.x * m->vertices[i][0] + d.y * m->vertices[i][1] + d.z * m->vertices[i][2]);
-        double sup = wt_body_support(b, d, &pt);
+        double sup = wt__body_support(b, d, &pt);
         CHECK(sup >= best - 1e-15 && sup - best < 1e-8, "disc: support %.12g vs polyhedron %.12g", sup, best);
         wt_mesh_free(m);
     }
@@ -532,13 +532,13 @@ static void test_disc(void)
     wt_body *bc = make(&c);
     if (bc) {
         double mm = 7850 * M_PI * a * a * 1e-3;
-        wt_body_inertia(bc, I);
-        CHECK_REL(wt_body_mass(bc), mm, 1e-14, "circular disc: mass");
+        wt__body_inertia(bc, I);
+        CHECK_REL(wt__body_mass(bc), mm, 1e-14, "circular disc: mass");
         CHECK_REL(I[0][0], mm * a * a / 2, 1e-14, "circular disc: Ixx = m a^2 / 2");
         CHECK_REL(I[1][1], mm * (a * a / 4 + 1e-6 / 12), 1e-14, "circular disc: Iyy = m (a^2/4 + t^2/12)");
-        CHECK_ABS(wt_v3_norm(wt_body_center_of_mass(bc)), 0, 1e-18, "circular disc: centre of mass at the origin");
+        CHECK_ABS(wt_v3_norm(wt__body_center_of_mass(bc)), 0, 1e-18, "circular disc: centre of mass at the origin");
     }
-    wt_body_free(bc);
+    wt__body_free(bc);
     /* the L/D -> 0 limit: a lamina with its mass; equal to a very thin prism of the same mass */
     wt_body_spec l = s;
     l.length = 0;
@@ -550,22 +550,22 @@ static void test_disc(void)
     wt_body *bt = make(&t);
     if (bl && bt) {
         double It[3][3];
-        wt_body_inertia(bl, I);
-        wt_body_inertia(bt, It);
-        CHECK(wt_body_volume(bl) == 0 && isnan(wt_body_density(bl)), "lamina: zero volume, density NaN");
+        wt__body_inertia(bl, I);
+        wt__body_inertia(bt, It);
+        CHECK(wt__body_volume(bl) == 0 && isnan(wt__body_density(bl)), "lamina: zero volume, density NaN");
         CHECK_REL(I[0][0], I[1][1] + I[2][2], 1e-14, "lamina: perpendicular-axis theorem Ixx = Iyy + Izz");
         double worst = 0;
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++) worst = fmax(worst, fabs(I[i][j] - It[i][j]));
         CHECK_ABS(worst, 0, 1e-9 * I[0][0], "lamina: the limit of a prism 1e-9 m thick of the same mass");
-        CHECK(wt_body_face_area(bl, WT_FACE_RIM) == 0, "lamina: no rim");
+        CHECK(wt__body_face_area(bl, WT_FACE_RIM) == 0, "lamina: no rim");
         check_faces(bl, "lamina");
         wt_mesh *lm = NULL;
-        CHECK_STATUS(wt_body_tessellate(bl, 64, &lm), WT_EUNSUPPORTED, "lamina: no enclosed volume to tessellate");
+        CHECK_STATUS(wt__body_tessellate(bl, 64, &lm), WT_EUNSUPPORTED, "lamina: no enclosed volume to tessellate");
     }
-    wt_body_free(bl);
-    wt_body_free(bt);
-    wt_body_free(b);
+    wt__body_free(bl);
+    wt__body_free(bt);
+    wt__body_free(b);
 }
 
 static void test_mesh_body(void)
@@ -579,9 +579,9 @@ static void test_mesh_body(void)
     s.density = 2;
     wt_body *b = make(&s);
     wt_mesh *m = NULL;
-    if (!b || wt_body_tessellate(b, 64, &m) != WT_OK) {
+    if (!b || wt__body_tessellate(b, 64, &m) != WT_OK) {
         CHECK(0, "mesh body: tessellation");
-        wt_body_free(b);
+        wt__body_free(b);
         return;
     }
     props want = polyhedron(b, 64, 2);
@@ -594,24 +594,24 @@ static void test_mesh_body(void)
         check_props(mb, &want, 1e-12, "mesh body (64-segment cut cylinder)");
         check_faces(mb, "mesh body");
         const wt_surface_element *el;
-        size_t n = wt_body_elements(mb, &el);
+        size_t n = wt__body_elements(mb, &el);
         CHECK(n >= 3000 && n % m->n_triangles == 0, "mesh body: %zu elements (triangles subdivided) for 3000 requested", n);
-        CHECK(wt_body_face_count(mb) == m->n_triangles && strcmp(wt_body_face_name(mb, 0), "triangle") == 0,
+        CHECK(wt__body_face_count(mb) == m->n_triangles && strcmp(wt__body_face_name(mb, 0), "triangle") == 0,
               "mesh body: one face per triangle");
-        CHECK(wt_body_get_spec(mb)->mesh != m, "mesh body: keeps its own copy of the mesh");
+        CHECK(wt__body_get_spec(mb)->mesh != m, "mesh body: keeps its own copy of the mesh");
         /* presented area of the convex polyhedron: the 64-gon, π a^2 sin(2π/64)/(2π/64) */
-        CHECK_REL(wt_body_presented_area(mb), 0.5 * 64 * sin(2 * M_PI / 64), 1e-13, "mesh body: presented area = the 64-gon");
+        CHECK_REL(wt__body_presented_area(mb), 0.5 * 64 * sin(2 * M_PI / 64), 1e-13, "mesh body: presented area = the 64-gon");
         const wt_vec3 *kp;
-        size_t nk = wt_body_key_points(mb, &kp);
-        CHECK(nk == 6 && kp[0].x == 4 && kp[2].x == 0 && strcmp(wt_body_key_point_name(mb, 0), "max_x") == 0,
+        size_t nk = wt__body_key_points(mb, &kp);
+        CHECK(nk == 6 && kp[0].x == 4 && kp[2].x == 0 && strcmp(wt__body_key_point_name(mb, 0), "max_x") == 0,
               "mesh body: key points at the extreme vertices");
-        CHECK_REL(wt_body_support(mb, wt_v3(1, 0, 0), NULL), 4, 1e-15, "mesh body: support along +x");
+        CHECK_REL(wt__body_support(mb, wt_v3(1, 0, 0), NULL), 4, 1e-15, "mesh body: support along +x");
         wt_mesh *m2 = NULL;
-        CHECK_STATUS(wt_body_tessellate(mb, 8, &m2), WT_OK, "mesh body: tessellation is a copy");
+        CHECK_STATUS(wt__body_tessellate(mb, 8, &m2), WT_OK, "mesh body: tessellation is a copy");
         CHECK(m2 && m2->n_triangles == m->n_triangles, "mesh body: copy has the same triangles");
         wt_mesh_free(m2);
     }
-    wt_body_free(mb);
+    wt__body_free(mb);
     for (size_t i = 0; i < m->n_vertices; i++) {
         m->vertices[i][0] += 1000;
         m->vertices[i][1] -= 2000;
@@ -620,26 +620,26 @@ static void test_mesh_body(void)
     mb = make(&ms);
     if (mb) {
         double I[3][3];
-        wt_body_inertia(mb, I);
+        wt__body_inertia(mb, I);
         double worst = 0;
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++) worst = fmax(worst, fabs(I[i][j] - want.I[i][j]));
         CHECK_ABS(worst, 0, 1e-9 * max_abs3(want.I), "mesh body 2000 m from the origin: same central inertia");
-        CHECK_ABS(wt_body_center_of_mass(mb).x, want.g[0] + 1000, 1e-9, "mesh body moved: centre of mass moves with it");
+        CHECK_ABS(wt__body_center_of_mass(mb).x, want.g[0] + 1000, 1e-9, "mesh body moved: centre of mass moves with it");
     }
-    wt_body_free(mb);
+    wt__body_free(mb);
     wt_mesh_free(m);
-    wt_body_free(b);
+    wt__body_free(b);
 }
 
 static void expect_error(wt_body_spec s, wt_status want, const char *path, const char *what)
 {
     wt_body *b = (wt_body *)&s; /* must be reset to NULL */
     wt_error e = {0};
-    wt_status st = wt_body_create(&s, &b, &e);
+    wt_status st = wt__body_create(&s, &b, &e);
     CHECK(st == want && b == NULL && strcmp(e.path, path) == 0 && e.message[0],
           "error: %s -> %s at %s (got %s at %s: %s)", what, wt_status_code(want), path, wt_status_code(st), e.path, e.message);
-    wt_body_free(st == WT_OK ? b : NULL);
+    wt__body_free(st == WT_OK ? b : NULL);
 }
 
 static void test_errors(void)
@@ -722,39 +722,39 @@ static void test_errors(void)
     cs.surface_elements = 100;
     wt_body *cb = make(&cs);
     wt_mesh *big = NULL;
-    if (cb && wt_body_tessellate(cb, WT_BODY_MAX_ELEMENTS / 4 + 8, &big) == WT_OK) {
+    if (cb && wt__body_tessellate(cb, WT_BODY_MAX_ELEMENTS / 4 + 8, &big) == WT_OK) {
         t.mesh = big;
         expect_error(t, WT_ETOOBIG, "/projectile/mesh", "mesh with more triangles than the element limit");
     }
     wt_mesh_free(big);
-    wt_body_free(cb);
+    wt__body_free(cb);
     /* a valid call resets *out on failure and accepts err == NULL */
     wt_body *b = NULL;
     t = s;
     t.diameter = -1;
-    CHECK_STATUS(wt_body_create(&t, &b, NULL), WT_ERANGE, "error with err == NULL");
-    wt_body_free(NULL);
-    CHECK(1, "wt_body_free(NULL) is a no-op");
-    CHECK(strcmp(wt_shape_names[WT_SHAPE_CUT_CYLINDER], "cut_cylinder") == 0 && wt_shape_names[WT_SHAPE_COUNT] == NULL,
+    CHECK_STATUS(wt__body_create(&t, &b, NULL), WT_ERANGE, "error with err == NULL");
+    wt__body_free(NULL);
+    CHECK(1, "wt__body_free(NULL) is a no-op");
+    CHECK(strcmp(wt__shape_names[WT_SHAPE_CUT_CYLINDER], "cut_cylinder") == 0 && wt__shape_names[WT_SHAPE_COUNT] == NULL,
           "shape names");
     wt_body_spec ok = s;
     b = make(&ok);
     if (b) {
         wt_mesh *m = NULL;
-        CHECK_STATUS(wt_body_tessellate(b, 7, &m), WT_EINVAL, "tessellate: fewer than 8 segments");
+        CHECK_STATUS(wt__body_tessellate(b, 7, &m), WT_EINVAL, "tessellate: fewer than 8 segments");
         CHECK(m == NULL, "tessellate: no mesh on error");
     }
-    wt_body_free(b);
+    wt__body_free(b);
     ok.surface_elements = 0;
     b = make(&ok);
     if (b) {
         const wt_surface_element *el;
         size_t f0 = 5, nf = 5;
-        wt_body_face_elements(b, 0, &f0, &nf);
-        CHECK(wt_body_elements(b, &el) == 0 && nf == 0 && wt_body_mass(b) > 0 && wt_body_face_area(b, 0) > 0,
+        wt__body_face_elements(b, 0, &f0, &nf);
+        CHECK(wt__body_elements(b, &el) == 0 && nf == 0 && wt__body_mass(b) > 0 && wt__body_face_area(b, 0) > 0,
               "surface_elements 0: mass properties and faces, no elements");
     }
-    wt_body_free(b);
+    wt__body_free(b);
     t = s;
     t.surface_elements = -1;
     expect_error(t, WT_ERANGE, "/model/surface_elements", "negative surface element count");

@@ -25,10 +25,10 @@ static wt_cavity_spec *spec_from(const char *json, wt_error *err)
     json_t *sec = json ? json_loads(json, 0, &je) : NULL;
     json_t *res = json_object();
     wt_parser p;
-    wt_parser_init(&p, err);
-    wt_parser_push(&p, "cavity");
+    wt__parser_init(&p, err);
+    wt__parser_push(&p, "cavity");
     wt_cavity_spec *c = NULL;
-    wt_cavity_spec_parse(&p, sec, res, &c);
+    wt__cavity_spec_parse(&p, sec, res, &c);
     json_decref(sec);
     json_decref(res);
     return c;
@@ -43,7 +43,7 @@ static wt_target *layers_target(const char *mat, double thickness)
     ts.layers[0].material = *wt_material_find(mat);
     ts.layers[0].thickness = thickness;
     wt_target *tg = NULL;
-    wt_target_create(&ts, &tg, NULL);
+    wt__target_create(&ts, &tg, NULL);
     return tg;
 }
 
@@ -56,7 +56,7 @@ static wt_body *sphere(void)
     bs.mass = 1.04e-3;
     bs.density = NAN;
     wt_body *b = NULL;
-    wt_body_create(&bs, &b, NULL);
+    wt__body_create(&bs, &b, NULL);
     return b;
 }
 
@@ -64,7 +64,7 @@ static wt_body *sphere(void)
  * the centre of mass from -R to depth - R (the nose from 0 to depth). */
 static void straight(wt_traj *tr, double depth, double v0, size_t n, wt_outcome outcome, double decel)
 {
-    wt_traj_init(tr);
+    wt__traj_init(tr);
     tr->model = "test";
     tr->outcome = outcome;
     tr->direction = wt_v3(1, 0, 0);
@@ -80,9 +80,9 @@ static void straight(wt_traj *tr, double depth, double v0, size_t n, wt_outcome 
         s.t = t;
         s.x = wt_v3(x - R_SPH, 0, 0);
         s.v = wt_v3(v, 0, 0);
-        wt_traj_initial_rotation(tr->direction, 0, s.rot);
+        wt__traj_initial_rotation(tr->direction, 0, s.rot);
         s.material = 0;
-        wt_traj_push(tr, &s);
+        wt__traj_push(tr, &s);
     }
 }
 
@@ -101,7 +101,7 @@ static void check_straight(void)
     wt_progress pg;
     wt_progress_init(&pg);
     wt_tract *t = NULL;
-    wt_status s = wt_cavity_run(c, &tr, b, tg, &t, &pg);
+    wt_status s = wt__cavity_run(c, &tr, b, tg, &t, &pg);
     CHECK(s == WT_OK && t && t->n == 41, "tract of 41 stations (%s)", pg.err.message);
     if (!t) return;
     CHECK_REL(t->length, depth, 1e-9, "tract length = depth of the nose");
@@ -143,7 +143,7 @@ static void check_straight(void)
     CHECK_ABS(t->st[5].hist[15], t->st[5].r_perm, 0, "and ends at the permanent radius");
     /* N frame: parallel transport of target y along a straight path */
     CHECK_ABS(t->st[10].N.y, 1, 1e-12, "normal along target y on a straight x path");
-    json_t *o = wt_tract_to_json(t, tg);
+    json_t *o = wt__tract_to_json(t, tg);
     CHECK(json_array_size(json_object_get(o, "r_permanent_m")) == 41 &&
               json_array_size(json_object_get(o, "centerline_m")) == 41,
           "tract JSON: 41 stations");
@@ -151,77 +151,77 @@ static void check_straight(void)
           "material names per station");
     CHECK(strcmp(json_string_value(json_object_get(o, "lateral_method")), "geometric") == 0, "method resolved");
     json_decref(o);
-    wt_tract_free(t);
-    wt_cavity_spec_free(c);
+    wt__tract_free(t);
+    wt__cavity_spec_free(c);
 
     /* Fraction method and the seed's 2-D key-point traces. */
     c = spec_from("{\"stations\": 11, \"envelope\": \"key_points\", \"lattice\": {\"masses\": 6, \"decay\": 0.01}}", &err);
-    s = wt_cavity_run(c, &tr, b, tg, &t, &pg);
+    s = wt__cavity_run(c, &tr, b, tg, &t, &pg);
     CHECK(s == WT_OK, "key-point envelope runs");
     CHECK(t->lateral == WT_LATERAL_FRACTION, "auto lateral method is the fraction for a sphere");
     CHECK_REL(t->st[3].r_initial, R_SPH, 1e-12, "2-D traces: (upper - lower)/2 = R exactly");
     CHECK_REL(t->st[3].v_lat, 0.10 * t->st[3].v_cut, 1e-12, "v_L = 10%% of the cutting speed");
-    wt_tract_free(t);
-    wt_cavity_spec_free(c);
-    wt_traj_clear(&tr);
+    wt__tract_free(t);
+    wt__cavity_spec_free(c);
+    wt__traj_clear(&tr);
 
     /* At constant speed the geometric lateral velocity of a sphere is pi/8 v. */
     straight(&tr, depth, v0, 300, WT_OUTCOME_STOPPED, 0.0);
     c = spec_from("{\"stations\": 9, \"lateral\": {\"method\": \"geometric\"}, \"lattice\": {\"masses\": 4, "
                   "\"decay\": 0.4, \"max_time\": 1e-4}}",
                   &err);
-    s = wt_cavity_run(c, &tr, b, tg, &t, &pg);
+    s = wt__cavity_run(c, &tr, b, tg, &t, &pg);
     for (size_t k = 0; k + 2 < t->n; k++) worst_vl = fmax(worst_vl, fabs(t->st[k].v_lat / t->st[k].v_cut - M_PI / 8));
     CHECK(s == WT_OK && worst_vl < 2e-3, "geometric lateral velocity of a sphere = pi/8 v (within %.2g v)", worst_vl);
-    wt_tract_free(t);
-    wt_cavity_spec_free(c);
-    wt_traj_clear(&tr);
+    wt__tract_free(t);
+    wt__cavity_spec_free(c);
+    wt__traj_clear(&tr);
 
     /* Perforation of a 5 cm slab: the tract is clipped at the exit face. */
     wt_target *slab = layers_target("gelatin-20", 0.05);
     straight(&tr, 0.09, 40, 400, WT_OUTCOME_PERFORATED, 0.5);
     c = spec_from("{\"stations\": 6, \"lattice\": {\"masses\": 6, \"decay\": 0.01}}", &err);
-    s = wt_cavity_run(c, &tr, b, slab, &t, &pg);
+    s = wt__cavity_run(c, &tr, b, slab, &t, &pg);
     CHECK(s == WT_OK && t->perforated, "perforation recognised");
     CHECK_REL(t->length, 0.05, 1e-6, "tract from the entry plane to the exit face");
     CHECK_ABS(t->exit.x, 0.05, 1e-9, "exit point on the exit face");
-    wt_tract_free(t);
-    wt_cavity_spec_free(c);
-    wt_traj_clear(&tr);
-    wt_target_free(slab);
+    wt__tract_free(t);
+    wt__cavity_spec_free(c);
+    wt__traj_clear(&tr);
+    wt__target_free(slab);
 
     /* A fluid closes behind the body: no lattice, no permanent cavity. */
     wt_target *water = layers_target("water", INFINITY);
     straight(&tr, 0.05, 40, 300, WT_OUTCOME_STOPPED, 0.9);
     c = spec_from("{\"stations\": 5}", &err);
-    s = wt_cavity_run(c, &tr, b, water, &t, &pg);
+    s = wt__cavity_run(c, &tr, b, water, &t, &pg);
     CHECK(s == WT_OK && !t->st[2].lattice && t->st[2].r_perm == 0 && t->st[2].r_tmax == t->st[2].r_initial,
           "fluid: permanent radius 0, temporary = swept");
-    wt_tract_free(t);
-    wt_cavity_spec_free(c);
-    wt_traj_clear(&tr);
-    wt_target_free(water);
+    wt__tract_free(t);
+    wt__cavity_spec_free(c);
+    wt__traj_clear(&tr);
+    wt__target_free(water);
 
     /* A trajectory that never reaches the target. */
-    wt_traj_init(&tr);
+    wt__traj_init(&tr);
     tr.direction = wt_v3(1, 0, 0);
     for (int j = 0; j < 3; j++) {
         wt_traj_sample sm;
         memset(&sm, 0, sizeof sm);
         sm.t = j;
         sm.x = wt_v3(-1.0 + 0.1 * j, 0, 0);
-        wt_traj_initial_rotation(tr.direction, 0, sm.rot);
-        wt_traj_push(&tr, &sm);
+        wt__traj_initial_rotation(tr.direction, 0, sm.rot);
+        wt__traj_push(&tr, &sm);
     }
     c = spec_from(NULL, &err);
     wt_progress_init(&pg);
-    s = wt_cavity_run(c, &tr, b, tg, &t, &pg);
+    s = wt__cavity_run(c, &tr, b, tg, &t, &pg);
     CHECK(s == WT_EINVAL && t == NULL, "no tract when the body never enters (%s)", pg.err.message);
-    wt_traj_clear(&tr);
+    wt__traj_clear(&tr);
     tr.n = 1;
-    wt_cavity_spec_free(c);
-    wt_target_free(tg);
-    wt_body_free(b);
+    wt__cavity_spec_free(c);
+    wt__target_free(tg);
+    wt__body_free(b);
 }
 
 /* A circular arc in the x-y plane, the body turning with the path. */
@@ -231,7 +231,7 @@ static void check_arc(void)
     wt_body *b = sphere();
     wt_target *tg = layers_target("gelatin-20", INFINITY);
     wt_traj tr;
-    wt_traj_init(&tr);
+    wt__traj_init(&tr);
     tr.outcome = WT_OUTCOME_STOPPED;
     tr.direction = wt_v3(1, 0, 0);
     tr.entry_point = wt_v3(0, 0, 0);
@@ -244,14 +244,14 @@ static void check_arc(void)
         s.t = 1e-4 * (double)j;
         s.x = wt_v3(Rc * sin(th), Rc * (1 - cos(th)), 0);
         s.v = wt_v3(30 * cos(th), 30 * sin(th), 0);
-        wt_traj_initial_rotation(wt_v3(cos(th), sin(th), 0), 0, s.rot);
-        wt_traj_push(&tr, &s);
+        wt__traj_initial_rotation(wt_v3(cos(th), sin(th), 0), 0, s.rot);
+        wt__traj_push(&tr, &s);
     }
     wt_cavity_spec *c = spec_from("{\"stations\": 25, \"lattice\": {\"masses\": 6, \"decay\": 0.01}}", &err);
     wt_progress pg;
     wt_progress_init(&pg);
     wt_tract *t = NULL;
-    wt_status s = wt_cavity_run(c, &tr, b, tg, &t, &pg);
+    wt_status s = wt__cavity_run(c, &tr, b, tg, &t, &pg);
     CHECK(s == WT_OK, "tract along an arc (%s)", pg.err.message);
     double worst_r = 0, worst_on = 0, worst_n = 0;
     for (size_t k = 1; k + 3 < t->n; k++) {
@@ -265,11 +265,11 @@ static void check_arc(void)
     CHECK(worst_on < 1e-5, "stations on the arc (within %.2g m)", worst_on);
     CHECK(worst_n < 1e-9, "normal stays in the plane of the arc and normal to it");
     CHECK_REL(t->length, Rc * ang + R_SPH, 1e-3, "length = arc + the reach of the nose");
-    wt_tract_free(t);
-    wt_cavity_spec_free(c);
-    wt_traj_clear(&tr);
-    wt_target_free(tg);
-    wt_body_free(b);
+    wt__tract_free(t);
+    wt__cavity_spec_free(c);
+    wt__traj_clear(&tr);
+    wt__target_free(tg);
+    wt__body_free(b);
 }
 
 /* Seed Figure 42: a rigid face inclined at theta to the path gives its contact material the
@@ -290,21 +290,21 @@ static void check_wedge_velocity(void)
         bs.density = 8000;
         bs.mass = NAN;
         wt_body *b = NULL;
-        CHECK(wt_body_create(&bs, &b, &err) == WT_OK, "cut cylinder body (%s)", err.message);
+        CHECK(wt__body_create(&bs, &b, &err) == WT_OK, "cut cylinder body (%s)", err.message);
         wt_traj tr;
-        wt_traj_init(&tr);
+        wt__traj_init(&tr);
         tr.outcome = WT_OUTCOME_STOPPED;
         tr.direction = wt_v3(1, 0, 0);
         tr.entry_point = wt_v3(0, 0, 0);
-        wt_vec3 com = wt_body_center_of_mass(b);
+        wt_vec3 com = wt__body_center_of_mass(b);
         for (int j = 0; j < 400; j++) {
             wt_traj_sample sm;
             memset(&sm, 0, sizeof sm);
             sm.t = 1e-5 * j;
             sm.x = wt_v3(-(bs.length - com.x) + 60.0 * sm.t, 0, 0);
             sm.v = wt_v3(60, 0, 0);
-            wt_traj_initial_rotation(tr.direction, 0, sm.rot);
-            wt_traj_push(&tr, &sm);
+            wt__traj_initial_rotation(tr.direction, 0, sm.rot);
+            wt__traj_push(&tr, &sm);
         }
         wt_cavity_spec *c = spec_from("{\"stations\": 12, \"surface_points\": 4000, \"lattice\": {\"masses\": 4, "
                                       "\"decay\": 0.4, \"max_time\": 1e-4}}",
@@ -312,7 +312,7 @@ static void check_wedge_velocity(void)
         wt_progress pg;
         wt_progress_init(&pg);
         wt_tract *t = NULL;
-        wt_status s = wt_cavity_run(c, &tr, b, tg, &t, &pg);
+        wt_status s = wt__cavity_run(c, &tr, b, tg, &t, &pg);
         CHECK(s == WT_OK && t->lateral == WT_LATERAL_GEOMETRIC, "auto lateral method is geometric for a cut cylinder");
         double want = cos(angles[a]) * sin(angles[a]), worst = 0;
         for (size_t k = 2; k + 2 < t->n; k++) worst = fmax(worst, fabs(t->st[k].v_lat / t->st[k].v_cut - want));
@@ -321,12 +321,12 @@ static void check_wedge_velocity(void)
         double worst_r = 0;
         for (size_t k = 2; k + 2 < t->n; k++) worst_r = fmax(worst_r, fabs(t->st[k].r_initial - 0.0035) / 0.0035);
         CHECK(worst_r < 0.01, "swept section of the cylinder: its circle (within %.2g r)", worst_r);
-        wt_tract_free(t);
-        wt_cavity_spec_free(c);
-        wt_traj_clear(&tr);
-        wt_body_free(b);
+        wt__tract_free(t);
+        wt__cavity_spec_free(c);
+        wt__traj_clear(&tr);
+        wt__body_free(b);
     }
-    wt_target_free(tg);
+    wt__target_free(tg);
 }
 
 /* A yawed body cuts a wider cavity: a cylinder (D, L) flying straight at a constant yaw psi in
@@ -346,9 +346,9 @@ static void check_yaw(void)
         bs.density = 7850;
         bs.mass = NAN;
         wt_body *b = NULL;
-        wt_body_create(&bs, &b, &err);
+        wt__body_create(&bs, &b, &err);
         wt_traj tr;
-        wt_traj_init(&tr);
+        wt__traj_init(&tr);
         tr.outcome = WT_OUTCOME_STOPPED;
         tr.direction = wt_v3(1, 0, 0);
         tr.entry_point = wt_v3(0, 0, 0);
@@ -358,8 +358,8 @@ static void check_yaw(void)
             sm.t = 1e-5 * j;
             sm.x = wt_v3(-0.006 + 100.0 * sm.t, 0, 0);
             sm.v = wt_v3(100, 0, 0);
-            wt_traj_initial_rotation(tr.direction, yaws[a], sm.rot);
-            wt_traj_push(&tr, &sm);
+            wt__traj_initial_rotation(tr.direction, yaws[a], sm.rot);
+            wt__traj_push(&tr, &sm);
         }
         wt_cavity_spec *c = spec_from("{\"stations\": 15, \"surface_points\": 6000, \"angular_bins\": 64, "
                                       "\"lattice\": {\"masses\": 4, \"decay\": 0.4, \"max_time\": 1e-4}}",
@@ -367,7 +367,7 @@ static void check_yaw(void)
         wt_progress pg;
         wt_progress_init(&pg);
         wt_tract *t = NULL;
-        wt_status s = wt_cavity_run(c, &tr, b, tg, &t, &pg);
+        wt_status s = wt__cavity_run(c, &tr, b, tg, &t, &pg);
         double want = D * cos(yaws[a]) + Lc * sin(yaws[a]), worst = 0, worst_z = 0;
         for (size_t k = 3; k + 4 < t->n; k++) {
             const wt_tract_station *S = &t->st[k];
@@ -382,12 +382,12 @@ static void check_yaw(void)
         CHECK(worst_z < 0.02, "yaw %.1f rad: swept width D along the binormal (within %.2g)", yaws[a], worst_z);
         if (a == 2) CHECK(t->st[7].r_initial > 0.5 * D * 1.2, "the yawed cylinder's initial cavity is wider (%.3f mm)",
                           t->st[7].r_initial * 1e3);
-        wt_tract_free(t);
-        wt_cavity_spec_free(c);
-        wt_traj_clear(&tr);
-        wt_body_free(b);
+        wt__tract_free(t);
+        wt__cavity_spec_free(c);
+        wt__traj_clear(&tr);
+        wt__body_free(b);
     }
-    wt_target_free(tg);
+    wt__target_free(tg);
 }
 
 static void reject(const char *json, wt_status want, const char *path)
@@ -396,7 +396,7 @@ static void reject(const char *json, wt_status want, const char *path)
     wt_cavity_spec *c = spec_from(json, &err);
     CHECK(!c && err.status == want && strcmp(err.path, path) == 0, "rejected at '%s' (%s): got status %d at '%s'", path,
           err.message, err.status, err.path);
-    wt_cavity_spec_free(c);
+    wt__cavity_spec_free(c);
 }
 
 static void check_spec(void)
@@ -407,7 +407,7 @@ static void check_spec(void)
               fabs(c->lateral_fraction - 0.1) < 1e-15 && c->strain && c->strain->n_offsets == 5,
           "defaults: 50 stations, 24 masses, auto lateral method (10%%), 5 strain offsets");
     CHECK_REL(c->strain->offsets[4], 0.10, 1e-15, "seed's strain offsets up to 10 cm");
-    wt_cavity_spec_free(c);
+    wt__cavity_spec_free(c);
     reject("{\"stations\": 1}", WT_ERANGE, "/cavity/stations");
     reject("{\"stationz\": 1}", WT_EINVAL, "/cavity/stationz");
     reject("{\"envelope\": \"volume\"}", WT_EINVAL, "/cavity/envelope");

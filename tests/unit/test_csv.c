@@ -42,7 +42,7 @@ int main(void)
     size_t n = (size_t)snprintf(buf, sizeof buf, "velocity_mps,depth_m,kind\n");
     const double vs[] = {60, 90, 140, 200, 260, 330, 400, 480};
     for (size_t i = 0; i < 8; i++)
-        n += (size_t)snprintf(buf + n, sizeof buf - n, "%.17g,%.17g,%s\n", vs[i], wt_retard_depth(&law, vs[i]),
+        n += (size_t)snprintf(buf + n, sizeof buf - n, "%.17g,%.17g,%s\n", vs[i], wt__retard_depth(&law, vs[i]),
                               i % 2 ? "x" : "y");
     n += (size_t)snprintf(buf + n, sizeof buf - n, "300,9,z\n"); /* excluded by the selection */
     CHECK(wt_csv_parse(buf, n, &t, &err) == WT_OK, "generated table");
@@ -57,7 +57,7 @@ int main(void)
     wt_csv_free(t);
     n = (size_t)snprintf(buf, sizeof buf, "velocity_mps,depth_m\n");
     for (size_t i = 0; i < 8; i++)
-        n += (size_t)snprintf(buf + n, sizeof buf - n, "%.17g,%.17g\n", vs[i], wt_retard_depth(&law, vs[i]));
+        n += (size_t)snprintf(buf + n, sizeof buf - n, "%.17g,%.17g\n", vs[i], wt__retard_depth(&law, vs[i]));
     wt_csv_parse(buf, n, &t, &err);
     s = wt_calib_table(t, NULL, &o, &err);
     CHECK(s == WT_OK, "exact data fits");

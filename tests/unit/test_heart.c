@@ -27,10 +27,10 @@ static wt_heart_spec *spec_from(const char *json, wt_error *err)
     json_t *sec = json ? json_loads(json, 0, &je) : NULL;
     json_t *res = json_object();
     wt_parser p;
-    wt_parser_init(&p, err);
-    wt_parser_push(&p, "heart");
+    wt__parser_init(&p, err);
+    wt__parser_push(&p, "heart");
     wt_heart_spec *h = NULL;
-    wt_heart_spec_parse(&p, sec, res, &h);
+    wt__heart_spec_parse(&p, sec, res, &h);
     json_decref(sec);
     json_decref(res);
     return h;
@@ -60,7 +60,7 @@ static double cone_integrand(double s, void *v)
 static void check_poiseuille(void)
 {
     double mu = 3.5e-3, L = 0.01, a = 4e-4;
-    CHECK_REL(wt_heart_frustum_resistance(mu, L, a, a), 8 * mu * L / (M_PI * pow(a, 4)), 1e-14,
+    CHECK_REL(wt__heart_frustum_resistance(mu, L, a, a), 8 * mu * L / (M_PI * pow(a, 4)), 1e-14,
               "uniform tube: R = 8 mu L / (pi a^4)");
     /* cone: a(s) linear from a to 2a; the frustum formula against GSL's quadrature of 8 mu / (pi a^4) */
     double cone, abserr0;
@@ -71,7 +71,7 @@ static void check_poiseuille(void)
         gsl_integration_qags(&F, 0, L, 0, 1e-13, 200, w, &cone, &abserr0);
         gsl_integration_workspace_free(w);
     }
-    CHECK_REL(wt_heart_frustum_resistance(mu, L, a, 2 * a), cone, 1e-11, "cone: frustum formula = integral of 8 mu / pi a^4");
+    CHECK_REL(wt__heart_frustum_resistance(mu, L, a, 2 * a), cone, 1e-11, "cone: frustum formula = integral of 8 mu / pi a^4");
     /* smooth profile: frusta in series converge at second order to the GSL quadrature */
     prof p = {a, mu, L};
     gsl_integration_workspace *w = gsl_integration_workspace_alloc(1000);
@@ -85,7 +85,7 @@ static void check_poiseuille(void)
         double R = 0;
         for (int i = 0; i < ns[k]; i++) {
             double s0 = L * i / ns[k], s1 = L * (i + 1) / ns[k];
-            R += wt_heart_frustum_resistance(mu, s1 - s0, prof_a(&p, s0), prof_a(&p, s1));
+            R += wt__heart_frustum_resistance(mu, s1 - s0, prof_a(&p, s0), prof_a(&p, s1));
         }
         errs[k] = fabs(R - ref) / ref;
     }
@@ -116,7 +116,7 @@ static void check_flow(void)
         wt_heart_wall w = {(size_t)n, s, rp, rd, G, mu, 1060};
         double q, amin, qo;
         int open;
-        wt_heart_flow(h, &w, plv, ppc, 0.7, &q, &open, &amin, &qo);
+        wt__heart_flow(h, &w, plv, ppc, 0.7, &q, &open, &amin, &qo);
         errs[k] = fabs(q - exact) / exact;
         if (k == 2) {
             CHECK(open && amin > r, "pressurised tract dilates (a_min %.4g > r_p %.4g m)", amin, r);
@@ -134,7 +134,7 @@ static void check_flow(void)
         wt_heart_wall w = {5, s, rp, rd, 1e15, mu, 1060};
         double q, amin, qo;
         int open;
-        wt_heart_flow(h, &w, plv, ppc, 0.0, &q, &open, &amin, &qo);
+        wt__heart_flow(h, &w, plv, ppc, 0.0, &q, &open, &amin, &qo);
         CHECK_REL(q, qo, 1e-9, "stiff wall: compliant flow = always-open Poiseuille flow");
     }
     /* rigid wall with the minor losses: the marched flow = the quadratic closed form
@@ -148,7 +148,7 @@ static void check_flow(void)
         wt_heart_wall w = {9, s, rp, rd, 1e15, mu, 1060};
         double q, amin, qo;
         int open;
-        wt_heart_flow(&hl, &w, plv, ppc, 0.0, &q, &open, &amin, &qo);
+        wt__heart_flow(&hl, &w, plv, ppc, 0.0, &q, &open, &amin, &qo);
         double Rr = 8 * mu * 0.004 / (M_PI * 1e-12), A = M_PI * 1e-6, c = 0.5 * 1060 * 1.5 / (A * A);
         double qq = (-Rr + sqrt(Rr * Rr + 4 * c * plv)) / (2 * c);
         CHECK_REL(q, qq, 1e-8, "rigid tract with entrance and exit losses = quadratic closed form (%.5g m3/s)", q);
@@ -166,15 +166,15 @@ static void check_flow(void)
         wt_heart_wall w = {21, s, rp, rd, G, mu, 1060};
         double q0, q5, q1, qhi, amin, qo;
         int open0, open1;
-        wt_heart_flow(&hh, &w, plv, ppc, 0.0, &q0, &open0, &amin, &qo);
-        wt_heart_flow(&hh, &w, plv, ppc, 0.5, &q5, &open0, &amin, &qo);
-        wt_heart_flow(&hh, &w, 1.2 * plv, ppc, 0.5, &qhi, &open0, &amin, &qo);
+        wt__heart_flow(&hh, &w, plv, ppc, 0.0, &q0, &open0, &amin, &qo);
+        wt__heart_flow(&hh, &w, plv, ppc, 0.5, &q5, &open0, &amin, &qo);
+        wt__heart_flow(&hh, &w, 1.2 * plv, ppc, 0.5, &qhi, &open0, &amin, &qo);
         rd[10] = 4 * r; /* one node torn wide: closes at full contraction */
-        wt_heart_flow(&hh, &w, plv, ppc, 1.0, &q1, &open1, &amin, &qo);
+        wt__heart_flow(&hh, &w, plv, ppc, 1.0, &q1, &open1, &amin, &qo);
         CHECK(q5 < q0 && qhi > q5, "contraction narrows the tract (%.4g < %.4g), pressure widens it (%.4g)", q5, q0, qhi);
         CHECK(q1 == 0 && !open1 && amin < 0, "a node closed at full contraction stops the flow");
     }
-    wt_heart_spec_free(h);
+    wt__heart_spec_free(h);
 }
 
 static void check_waveform(void)
@@ -182,23 +182,23 @@ static void check_waveform(void)
     wt_error err = {0};
     wt_heart_spec *h = spec_from(NULL, &err);
     CHECK(h && h->beats == 5 && fabs(h->period - 0.8) < 1e-15, "defaults: 5 beats at 75 per minute");
-    CHECK_REL(wt_heart_pressure(h, 0.15), 120 * WT_MMHG, 1e-12, "peak systolic 120 mmHg at 0.15 s");
-    CHECK_REL(wt_heart_pressure(h, 0.8 + 0.15), 120 * WT_MMHG, 1e-12, "periodic");
-    CHECK_REL(wt_heart_pressure(h, 0.0), 8 * WT_MMHG, 1e-12, "end-diastolic 8 mmHg");
-    CHECK_REL(wt_heart_activation(h, 0.30), 1.0, 1e-12, "full activation at end-systole");
-    CHECK(wt_heart_activation(h, 0.6) == 0 && wt_heart_activation(h, 0.0) == 0, "relaxed in diastole");
-    wt_heart_spec_free(h);
+    CHECK_REL(wt__heart_pressure(h, 0.15), 120 * WT_MMHG, 1e-12, "peak systolic 120 mmHg at 0.15 s");
+    CHECK_REL(wt__heart_pressure(h, 0.8 + 0.15), 120 * WT_MMHG, 1e-12, "periodic");
+    CHECK_REL(wt__heart_pressure(h, 0.0), 8 * WT_MMHG, 1e-12, "end-diastolic 8 mmHg");
+    CHECK_REL(wt__heart_activation(h, 0.30), 1.0, 1e-12, "full activation at end-systole");
+    CHECK(wt__heart_activation(h, 0.6) == 0 && wt__heart_activation(h, 0.0) == 0, "relaxed in diastole");
+    wt__heart_spec_free(h);
     h = spec_from("{\"heart_rate\": \"60 1/min\"}", &err);
-    CHECK(h && fabs(h->period - 1.0) < 1e-12 && fabs(wt_heart_pressure(h, 0.15 / 0.8) - 120 * WT_MMHG) < 1e-9,
+    CHECK(h && fabs(h->period - 1.0) < 1e-12 && fabs(wt__heart_pressure(h, 0.15 / 0.8) - 120 * WT_MMHG) < 1e-9,
           "60 per minute: the cycle scaled to 1 s");
-    wt_heart_spec_free(h);
+    wt__heart_spec_free(h);
     h = spec_from("{\"pressure\": [[0, \"10 mmHg\"], [\"0.2 s\", \"100 mmHg\"], [\"0.9 s\", \"10 mmHg\"]], "
                   "\"activation\": [[0, 0], [0.3, 1], [0.9, 0]]}",
                   &err);
     CHECK(h && fabs(h->period - 0.9) < 1e-15, "user waveform: period from its last sample");
-    CHECK_REL(wt_heart_pressure(h, 0.1), 55 * WT_MMHG, 1e-12, "user waveform interpolated linearly");
-    CHECK_REL(wt_heart_activation(h, 0.15), 0.5, 1e-12, "user activation interpolated linearly");
-    wt_heart_spec_free(h);
+    CHECK_REL(wt__heart_pressure(h, 0.1), 55 * WT_MMHG, 1e-12, "user waveform interpolated linearly");
+    CHECK_REL(wt__heart_activation(h, 0.15), 0.5, 1e-12, "user activation interpolated linearly");
+    wt__heart_spec_free(h);
 }
 
 static void reject(const char *json, wt_status want, const char *path)
@@ -207,7 +207,7 @@ static void reject(const char *json, wt_status want, const char *path)
     wt_heart_spec *h = spec_from(json, &err);
     CHECK(!h && err.status == want && strcmp(err.path, path) == 0, "rejected at '%s' (%s): got %d at '%s'", path,
           err.message, err.status, err.path);
-    wt_heart_spec_free(h);
+    wt__heart_spec_free(h);
 }
 
 static void check_errors(void)
@@ -263,7 +263,7 @@ static void check_stage(void)
     /* a small wound torn well beyond its permanent radius: closes in systole */
     wt_tract *t = wall_tract(4e-4, 1.0e-3);
     wt_bleeding *b = NULL;
-    CHECK(wt_heart_run(h, t, tg, &b, NULL) == WT_OK && b, "bleeding stage runs");
+    CHECK(wt__heart_run(h, t, tg, &b, NULL) == WT_OK && b, "bleeding stage runs");
     double of = b->open_fraction, v = b->volume_lost, vo = b->volume_lost_always_open;
     CHECK(b->n_walls == 1, "the tract connects the cavity to the outside");
     CHECK(of > 0 && of < 1, "small torn wound: pulsatile bleeding, open fraction %.3f", of);
@@ -278,11 +278,11 @@ static void check_stage(void)
     double acc = 0;
     for (size_t i = 1; i < b->n; i++) acc += 0.5 * (b->flow[i] + b->flow[i - 1]) * (b->t[i] - b->t[i - 1]);
     CHECK_REL(acc, v, 1e-12, "volume lost = integral of the flow");
-    json_t *o = wt_bleeding_to_json(b);
+    json_t *o = wt__bleeding_to_json(b);
     CHECK(json_is_true(json_object_get(o, "connected")) && json_array_size(json_object_get(o, "flow_m3ps")) == b->n &&
               json_real_value(json_object_get(o, "volume_lost_m3")) == v,
           "bleeding JSON: connected, the flow series and the volume");
-    wt_bleeding_free(b);
+    wt__bleeding_free(b);
     /* exports */
     json_t *res = json_pack("{s:O}", "bleeding", o);
     char *buf;
@@ -350,29 +350,29 @@ static void check_stage(void)
     CHECK(wt_report_export(res, "bleeding", WT_FMT_VTK, &buf, &len, &err) == WT_EUNSUPPORTED, "no VTK of the bleeding");
     json_decref(res);
     json_decref(o);
-    wt_tract_free(t);
+    wt__tract_free(t);
     /* a clean wide wound stays open */
     t = wall_tract(1.2e-3, 1.2e-3);
-    wt_heart_run(h, t, tg, &b, NULL);
+    wt__heart_run(h, t, tg, &b, NULL);
     of = b ? b->open_fraction : NAN;
     CHECK(of == 1.0, "clean wide wound: open all the time (%.3f)", of);
-    wt_bleeding_free(b);
-    wt_tract_free(t);
+    wt__bleeding_free(b);
+    wt__tract_free(t);
     /* a blind tract (ends in the wall) does not bleed */
     t = wall_tract(4e-4, 1e-3);
     t->n = 15;
-    wt_heart_run(h, t, tg, &b, NULL);
+    wt__heart_run(h, t, tg, &b, NULL);
     CHECK(b && b->n_walls == 0 && b->volume_lost == 0 && b->blind_walls == 1, "a blind tract does not bleed");
-    o = b ? wt_bleeding_to_json(b) : NULL;
+    o = b ? wt__bleeding_to_json(b) : NULL;
     CHECK(json_is_false(json_object_get(o, "connected")) && json_real_value(json_object_get(o, "volume_lost_m3")) == 0 &&
               json_array_size(json_object_get(o, "flow_m3ps")) > 1,
           "bleeding JSON of a blind tract: not connected, its flow series there and zero (wt_run adds the reason)");
     json_decref(o);
-    wt_bleeding_free(b);
+    wt__bleeding_free(b);
     t->n = 31;
-    wt_tract_free(t);
-    wt_heart_spec_free(h);
-    wt_target_free(tg);
+    wt__tract_free(t);
+    wt__heart_spec_free(h);
+    wt__target_free(tg);
 }
 
 int main(void)

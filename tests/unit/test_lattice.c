@@ -17,7 +17,7 @@
  * of 457 m/s. */
 static void fig43_params(wt_lattice_params *p)
 {
-    wt_lattice_params_default(p);
+    wt__lattice_params_default(p);
     p->density = 1024.72;
     p->modulus = 21164.6;
     p->poisson = 0.48;
@@ -48,29 +48,29 @@ static void check_spring_law(void)
     double worst = 0;
     for (size_t i = 0; i < sizeof pts / sizeof *pts; i++) {
         double e = pts[i].e, h = 1e-6;
-        double fd = (wt_lattice_spring_work(&p, pts[i].br, pts[i].em, e + h) -
-                     wt_lattice_spring_work(&p, pts[i].br, pts[i].em, e - h)) /
+        double fd = (wt__lattice_spring_work(&p, pts[i].br, pts[i].em, e + h) -
+                     wt__lattice_spring_work(&p, pts[i].br, pts[i].em, e - h)) /
                     (2 * h);
-        double sg = wt_lattice_spring_stress(&p, pts[i].br, pts[i].em, e);
+        double sg = wt__lattice_spring_stress(&p, pts[i].br, pts[i].em, e);
         worst = fmax(worst, fabs(fd - sg) / Es);
     }
     CHECK(worst < 1e-8, "spring law: stress = d work / d strain on all branches (worst %.2g E_s)", worst);
-    CHECK_REL(wt_lattice_spring_stress(&p, 0, 0, 0.01), Es * 0.01 * (1 - 0.01 / (2 * ef)), 1e-14,
+    CHECK_REL(wt__lattice_spring_stress(&p, 0, 0, 0.01), Es * 0.01 * (1 - 0.01 / (2 * ef)), 1e-14,
               "loading curve E_s e (1 - e / 2 e_f)");
-    CHECK_REL(wt_lattice_spring_stress(&p, 0, 0, -0.5), Es * -0.5 / 0.5, 1e-14, "compression E_s e / (1 + e)");
+    CHECK_REL(wt__lattice_spring_stress(&p, 0, 0, -0.5), Es * -0.5 / 0.5, 1e-14, "compression E_s e / (1 + e)");
     /* continuity of stress and work where the branches meet */
     double em = 0.1;
-    CHECK_ABS(wt_lattice_spring_stress(&p, 1, em, em) - wt_lattice_spring_stress(&p, 0, 0, em), 0, 1e-9 * Es,
+    CHECK_ABS(wt__lattice_spring_stress(&p, 1, em, em) - wt__lattice_spring_stress(&p, 0, 0, em), 0, 1e-9 * Es,
               "unloading line meets the loading curve at e_m");
-    CHECK_ABS(wt_lattice_spring_work(&p, 1, em, em) - wt_lattice_spring_work(&p, 0, 0, em), 0, 1e-12 * Es,
+    CHECK_ABS(wt__lattice_spring_work(&p, 1, em, em) - wt__lattice_spring_work(&p, 0, 0, em), 0, 1e-12 * Es,
               "work continuous where reloading rejoins the loading curve");
-    CHECK_ABS(wt_lattice_spring_stress(&p, 1, em, phi * em), 0, 1e-12 * Es, "zero stress at the residual strain phi e_m");
-    CHECK_ABS(wt_lattice_spring_stress(&p, 2, 0, phi * ef + 1e-3), 0, 0, "a torn spring carries no tension");
-    CHECK(wt_lattice_spring_stress(&p, 2, 0, phi * ef - 1e-3) < 0, "a torn spring resists compression below contact");
+    CHECK_ABS(wt__lattice_spring_stress(&p, 1, em, phi * em), 0, 1e-12 * Es, "zero stress at the residual strain phi e_m");
+    CHECK_ABS(wt__lattice_spring_stress(&p, 2, 0, phi * ef + 1e-3), 0, 0, "a torn spring carries no tension");
+    CHECK(wt__lattice_spring_stress(&p, 2, 0, phi * ef - 1e-3) < 0, "a torn spring resists compression below contact");
     /* dissipation: the work left after unloading is positive, and all of the loading work once torn */
-    double Wl = wt_lattice_spring_work(&p, 0, 0, em), Wr = wt_lattice_spring_work(&p, 1, em, phi * em);
+    double Wl = wt__lattice_spring_work(&p, 0, 0, em), Wr = wt__lattice_spring_work(&p, 1, em, phi * em);
     CHECK(Wr > 0 && Wr < Wl, "hysteresis loop dissipates 0 < %.4g < %.4g J/m3", Wr, Wl);
-    CHECK_REL(wt_lattice_spring_work(&p, 2, 0, 0.5), Es * (0.5 * ef * ef - ef * ef * ef / (6 * ef)), 1e-12,
+    CHECK_REL(wt__lattice_spring_work(&p, 2, 0, 0.5), Es * (0.5 * ef * ef - ef * ef * ef / (6 * ef)), 1e-12,
               "torn: the whole loading work to e_f is dissipated");
 }
 
@@ -78,7 +78,7 @@ static void check_spring_law(void)
 static void check_modal(void)
 {
     wt_lattice_params p;
-    wt_lattice_params_default(&p);
+    wt__lattice_params_default(&p);
     p.density = 1050;
     p.modulus = 5e4;
     p.poisson = 0.45;
@@ -97,7 +97,7 @@ static void check_modal(void)
     p.decay = 1e-12;
     wt_lattice_result r;
     wt_error err = {0};
-    CHECK(wt_lattice_run(&p, &r, NULL, &err) == WT_OK, "linear lattice runs (%s)", err.message);
+    CHECK(wt__lattice_run(&p, &r, NULL, &err) == WT_OK, "linear lattice runs (%s)", err.message);
     /* assemble M and K from the documented discretisation */
     int N = p.masses;
     double R0 = p.r_ref, h = (p.r_outer - R0) / (N - 1), nu = p.poisson, Es = p.modulus / (1 + nu);
@@ -161,7 +161,7 @@ static void check_modal(void)
     gsl_matrix_free(V);
     gsl_vector_free(w);
     gsl_matrix_free(K);
-    wt_lattice_result_clear(&r);
+    wt__lattice_result_clear(&r);
 }
 
 /* The static Lame field of the held wall is the equilibrium of the linear lattice up to the
@@ -174,7 +174,7 @@ static void check_static(void)
     int Ns[3] = {8, 16, 32};
     for (int k = 0; k < 3; k++) {
         wt_lattice_params p;
-        wt_lattice_params_default(&p);
+        wt__lattice_params_default(&p);
         p.density = 1050;
         p.modulus = 5e4;
         p.poisson = 0.3;
@@ -195,14 +195,14 @@ static void check_static(void)
         p.record_nodes = 1;
         wt_lattice_result r;
         wt_error err = {0};
-        wt_lattice_run(&p, &r, NULL, &err);
+        wt__lattice_run(&p, &r, NULL, &err);
         double mv = 0, wv = 0;
         for (size_t j = 0; j < r.n_out; j++) {
             mv = fmax(mv, fabs(r.r_nodes[j * Ns[k] + mid] - r.r_nodes[mid]));
             wv = fmax(wv, fabs(r.r_wall[j] - p.r_wall));
         }
         amp[k] = mv / wv;
-        wt_lattice_result_clear(&r);
+        wt__lattice_result_clear(&r);
     }
     CHECK(amp[0] < 0.02, "Lame field balances the 8-mass chain's interior (mid ring moves %.3g of the wall)", amp[0]);
     CHECK(amp[1] < amp[0] / 2.5 && amp[2] < amp[1] / 2.5, "and converges to equilibrium with masses: %.3g %.3g %.3g", amp[0],
@@ -215,7 +215,7 @@ static void check_nonlinear(void)
     fig43_params(&p);
     wt_lattice_result r;
     wt_error err = {0};
-    CHECK(wt_lattice_run(&p, &r, NULL, &err) == WT_OK, "Figure 43 station runs (%s)", err.message);
+    CHECK(wt__lattice_run(&p, &r, NULL, &err) == WT_OK, "Figure 43 station runs (%s)", err.message);
     double R0 = p.r_wall / (1 + p.failure_strain);
     CHECK_REL(r.r_ref, R0, 1e-14, "wall material's reference radius r_0 / (1 + e_f)");
     CHECK(r.energy_error < 1e-6, "energy given = kinetic + stored + dissipated to %.2g (< 1e-6)", r.energy_error);
@@ -239,15 +239,15 @@ static void check_nonlinear(void)
     CHECK(r.r_damage > r.r_max, "so r_damage (%.2f r_0) exceeds the wall's peak r_max (%.2f r_0): a reach, not a cavity",
           r.r_damage / p.r_wall, r.r_max / p.r_wall);
     double rmax16 = r.r_max, rp16 = r.r_perm;
-    wt_lattice_result_clear(&r);
+    wt__lattice_result_clear(&r);
     /* masses per chain */
     double rm[3] = {0};
     int Ns[3] = {12, 24, 48};
     for (int k = 0; k < 3; k++) {
         p.masses = Ns[k];
-        wt_lattice_run(&p, &r, NULL, &err);
+        wt__lattice_run(&p, &r, NULL, &err);
         rm[k] = r.r_max;
-        wt_lattice_result_clear(&r);
+        wt__lattice_result_clear(&r);
     }
     CHECK(fabs(rm[2] - rm[1]) < fabs(rm[1] - rm[0]) && fabs(rm[2] - rm[1]) < 0.01 * rm[2],
           "r_max converges with masses: %.5g %.5g %.5g m", rm[0], rm[1], rm[2]);
@@ -257,10 +257,10 @@ static void check_nonlinear(void)
     double tol[3] = {1e-6, 1e-8, 1e-10};
     for (int k = 0; k < 3; k++) {
         p.rtol = tol[k];
-        wt_lattice_run(&p, &r, NULL, &err);
+        wt__lattice_run(&p, &r, NULL, &err);
         rt[k] = r.r_max;
         if (k == 2) CHECK(r.energy_error < 1e-8, "tighter tolerance, smaller energy error (%.2g)", r.energy_error);
-        wt_lattice_result_clear(&r);
+        wt__lattice_result_clear(&r);
     }
     CHECK_REL(rt[1], rt[2], 1e-6, "r_max converged in the step tolerance (%.8g vs %.8g)", rt[1], rt[2]);
     CHECK_REL(rt[1], rmax16, 1e-12, "deterministic (same run, same r_max)");
@@ -268,34 +268,34 @@ static void check_nonlinear(void)
     /* pure recoil: no lateral velocity, nothing tears, the wall settles near R_0 (1 + phi e_f) */
     fig43_params(&p);
     p.v_wall = 0;
-    wt_lattice_run(&p, &r, NULL, &err);
+    wt__lattice_run(&p, &r, NULL, &err);
     CHECK(r.torn_hoops == 0 && r.r_max <= p.r_wall * (1 + 1e-9), "recoil only: nothing torn, wall never beyond r_0");
     CHECK(r.r_perm > R0 && r.r_perm < p.r_wall, "recoil settles at %.4f r_0 (R_0 = %.4f r_0)", r.r_perm / p.r_wall,
           R0 / p.r_wall);
     CHECK(r.energy_error < 1e-6, "recoil energy balance %.2g", r.energy_error);
-    wt_lattice_result_clear(&r);
+    wt__lattice_result_clear(&r);
     /* conservative hysteretic chain: no dashpots, no absorbing end */
     fig43_params(&p);
     p.viscosity = 0;
     p.absorbing = 0;
     p.v_wall = 5;
     p.t_max = 0.03;
-    wt_lattice_run(&p, &r, NULL, &err);
+    wt__lattice_run(&p, &r, NULL, &err);
     CHECK(r.energy_error < 1e-6 && r.e_viscous == 0 && r.e_boundary == 0,
           "hysteresis alone: energy balance %.2g with located switches", r.energy_error);
     CHECK(r.e_hysteresis > 0, "the loops dissipate %.3g J/m", r.e_hysteresis);
-    wt_lattice_result_clear(&r);
+    wt__lattice_result_clear(&r);
     /* nodes recorded */
     fig43_params(&p);
     p.record_nodes = 1;
     p.t_max = 0.002;
-    wt_lattice_run(&p, &r, NULL, &err);
+    wt__lattice_run(&p, &r, NULL, &err);
     int ordered = 1;
     for (size_t j = 0; j < r.n_out; j++)
         for (int i = 0; i + 1 < p.masses; i++) ordered &= r.r_nodes[j * p.masses + i] < r.r_nodes[j * p.masses + i + 1];
     CHECK(r.r_nodes && ordered, "recorded rings stay ordered (no crushing through)");
     CHECK_ABS(r.r_nodes[0], p.r_wall, 1e-15, "ring 0 starts at the wall");
-    wt_lattice_result_clear(&r);
+    wt__lattice_result_clear(&r);
 }
 
 static void check_errors(void)
@@ -313,7 +313,7 @@ static void check_errors(void)
         fig43_params(&p);                                                                        \
         field_expr;                                                                              \
         memset(&err, 0, sizeof err);                                                             \
-        wt_status s_ = wt_lattice_run(&p, &r, NULL, &err);                                       \
+        wt_status s_ = wt__lattice_run(&p, &r, NULL, &err);                                       \
         CHECK(s_ == WT_EINVAL && strstr(err.message, name), "rejected: %s (%s)", #field_expr, err.message); \
     } while (0)
     BADP(p.density = 0, "density");

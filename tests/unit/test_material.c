@@ -16,7 +16,7 @@ int main(void)
         CHECK(m && strcmp(m->name, names[i]) == 0 && wt_material_find(names[i]) == m, "entry %s found by name", names[i]);
         for (int p = 0; p < WT_MP_COUNT; p++)
             CHECK(wt_material_source(m, (wt_material_prop)p)[0] != 0, "%s: %s has a source", m->name,
-                  wt_material_prop_key((wt_material_prop)p));
+                  wt__material_prop_key((wt_material_prop)p));
         CHECK(m->prop[WT_MP_DENSITY] > 0, "%s: density positive", m->name);
         if (!m->fluid && isfinite(m->prop[WT_MP_POISSON]))
             CHECK_REL(m->prop[WT_MP_SHEAR_MODULUS], m->prop[WT_MP_E] / (2 * (1 + m->prop[WT_MP_POISSON])), 1e-5,
@@ -57,24 +57,24 @@ int main(void)
     /* Case materials. */
     wt_error err = {0};
     wt_parser p;
-    wt_parser_init(&p, &err);
+    wt__parser_init(&p, &err);
     json_t *doc = json_loads("{\"a\": \"water\", \"b\": {\"name\": \"myocardium\", \"E\": \"50 kPa\"}, "
                              "\"c\": {\"density\": \"1.1 g/cm3\", \"E\": \"1 MPa\", \"poisson\": 0.45}, \"d\": {\"name\": \"x\"}}",
                              0, NULL);
     json_t *res = json_object();
     wt_material m;
-    CHECK(wt_material_parse(&p, doc, "a", NULL, &m, res) == WT_OK && m.fluid, "by name");
-    CHECK(wt_material_parse(&p, doc, "b", NULL, &m, res) == WT_OK && fabs(m.prop[WT_MP_E] - 5e4) < 1e-9 &&
+    CHECK(wt__material_parse(&p, doc, "a", NULL, &m, res) == WT_OK && m.fluid, "by name");
+    CHECK(wt__material_parse(&p, doc, "b", NULL, &m, res) == WT_OK && fabs(m.prop[WT_MP_E] - 5e4) < 1e-9 &&
               fabs(m.prop[WT_MP_SHEAR_MODULUS] - 5e4 / 2.98) < 1e-6 && m.prop[WT_MP_DENSITY] == 1081.0,
           "override keeps the rest and G consistent");
-    CHECK(wt_material_parse(&p, doc, "c", NULL, &m, res) == WT_OK && m.prop[WT_MP_DENSITY] == 1100.0 &&
+    CHECK(wt__material_parse(&p, doc, "c", NULL, &m, res) == WT_OK && m.prop[WT_MP_DENSITY] == 1100.0 &&
               isnan(m.prop[WT_MP_VISCOSITY]),
           "custom material");
     CHECK(!json_object_get(json_object_get(res, "c"), "name"), "custom material resolves without a name");
-    CHECK(wt_material_parse(&p, doc, "z", "steel", &m, res) == WT_OK && strcmp(m.name, "steel") == 0, "default");
-    CHECK(wt_material_parse(&p, doc, "z", NULL, &m, res) == WT_EINVAL && strcmp(err.path, "/z") == 0, "required");
+    CHECK(wt__material_parse(&p, doc, "z", "steel", &m, res) == WT_OK && strcmp(m.name, "steel") == 0, "default");
+    CHECK(wt__material_parse(&p, doc, "z", NULL, &m, res) == WT_EINVAL && strcmp(err.path, "/z") == 0, "required");
     wt_error_clear(&err);
-    CHECK(wt_material_parse(&p, doc, "d", NULL, &m, res) == WT_ENOTFOUND && strcmp(err.path, "/d/name") == 0,
+    CHECK(wt__material_parse(&p, doc, "d", NULL, &m, res) == WT_ENOTFOUND && strcmp(err.path, "/d/name") == 0,
           "unknown name in an object");
     json_decref(res);
     json_decref(doc);
@@ -101,7 +101,7 @@ int main(void)
         for (int q = 0; q < WT_MP_COUNT; q++)
             if (wt_material_range(lm, (wt_material_prop)q, r))
                 CHECK(r[0] <= lm->prop[q] && lm->prop[q] <= r[1], "%s: %s inside its range", lm->name,
-                      wt_material_prop_key((wt_material_prop)q));
+                      wt__material_prop_key((wt_material_prop)q));
     }
     j = wt_material_to_json(peri);
     CHECK(json_is_true(json_object_get(j, "barrier")) && json_is_array(json_object_get(
@@ -114,13 +114,13 @@ int main(void)
                      "\"d\": {\"name\": \"skin\", \"barrier\": 1}}",
                      0, NULL);
     res = json_object();
-    CHECK(wt_material_parse(&p, doc, "a", NULL, &m, res) == WT_OK && m.barrier, "a case may make a solid a barrier");
+    CHECK(wt__material_parse(&p, doc, "a", NULL, &m, res) == WT_OK && m.barrier, "a case may make a solid a barrier");
     CHECK(json_is_true(json_object_get(json_object_get(res, "a"), "barrier")), "the resolved form keeps barrier");
-    CHECK(wt_material_parse(&p, doc, "b", NULL, &m, res) == WT_EINVAL && strcmp(err.path, "/b/barrier") == 0,
+    CHECK(wt__material_parse(&p, doc, "b", NULL, &m, res) == WT_EINVAL && strcmp(err.path, "/b/barrier") == 0,
           "a fluid barrier is an error naming /b/barrier");
     wt_error_clear(&err);
-    CHECK(wt_material_parse(&p, doc, "c", NULL, &m, res) == WT_OK && !m.barrier, "a case may clear barrier");
-    CHECK(wt_material_parse(&p, doc, "d", NULL, &m, res) == WT_EINVAL && strcmp(err.path, "/d/barrier") == 0,
+    CHECK(wt__material_parse(&p, doc, "c", NULL, &m, res) == WT_OK && !m.barrier, "a case may clear barrier");
+    CHECK(wt__material_parse(&p, doc, "d", NULL, &m, res) == WT_EINVAL && strcmp(err.path, "/d/barrier") == 0,
           "barrier must be a boolean");
     wt_error_clear(&err);
     json_decref(res);

@@ -372,10 +372,10 @@ static wt_status parse_doc(const char *json, wt_mesh **m, json_t **res, wt_error
         return WT_EPARSE;
     }
     wt_parser p;
-    wt_parser_init(&p, e);
-    wt_parser_push(&p, "projectile");
+    wt__parser_init(&p, e);
+    wt__parser_push(&p, "projectile");
     *res = json_object();
-    wt_status s = wt_mesh_parse(&p, doc, "mesh", m, *res);
+    wt_status s = wt__mesh_parse(&p, doc, "mesh", m, *res);
     json_decref(doc);
     return s;
 }

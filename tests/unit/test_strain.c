@@ -23,13 +23,13 @@ static void check_lame(void)
     double k = (1 + nu) * p * a * a / (E * (b * b - a * a));
 #define U_EXACT(r) (k * ((1 - 2 * nu) * (r) + b * b / (r)))
     double uw = U_EXACT(a), A, B;
-    wt_strain_displacement_coeffs(WT_STRAIN_FREE, a, b, nu, a + uw, &A, &B);
+    wt__strain_displacement_coeffs(WT_STRAIN_FREE, a, b, nu, a + uw, &A, &B);
     double worst_u = 0, worst_e = 0, emax = 0;
     for (int i = 0; i <= 20; i++) {
         double r = a + (b - a) * i / 20.0;
         worst_u = fmax(worst_u, fabs(A * r + B / r - U_EXACT(r)) / uw);
         wt_strain_state st;
-        wt_strain_at(A, B, r, 0, &st);
+        wt__strain_at(A, B, r, 0, &st);
         double er = k * ((1 - 2 * nu) - b * b / (r * r)), et = U_EXACT(r) / r; /* du/dr, u/r */
         worst_e = fmax(worst_e, fmax(fabs(st.radial - er), fabs(st.circumferential - et)));
         emax = fmax(emax, fabs(et));
@@ -43,16 +43,16 @@ static void check_lame(void)
     double srr_a = (lam + 2 * mu) * (A - B / (a * a)) + lam * (A + B / (a * a));
     CHECK_REL(-srr_a, p, 1e-9, "inner surface carries the pressure");
     /* fixed and infinite */
-    wt_strain_displacement_coeffs(WT_STRAIN_FIXED, a, b, nu, a + uw, &A, &B);
+    wt__strain_displacement_coeffs(WT_STRAIN_FIXED, a, b, nu, a + uw, &A, &B);
     CHECK_ABS(A * b + B / b, 0, 1e-18, "fixed outer boundary: u(b) = 0");
     CHECK_REL(A * a + B / a, uw, 1e-12, "fixed: u(a) = u_w");
-    wt_strain_displacement_coeffs(WT_STRAIN_INFINITE, a, b, nu, a + uw, &A, &B);
+    wt__strain_displacement_coeffs(WT_STRAIN_INFINITE, a, b, nu, a + uw, &A, &B);
     CHECK(A == 0 && fabs(B / (2 * a) - uw * a / (2 * a)) < 1e-18, "infinite medium: u = u_w a / r");
     /* finite strain: exact stretches, principal = coordinate strains without axial gradient */
     double big = 0.5 * a;
-    wt_strain_displacement_coeffs(WT_STRAIN_INFINITE, a, b, nu, a + big, &A, &B);
+    wt__strain_displacement_coeffs(WT_STRAIN_INFINITE, a, b, nu, a + big, &A, &B);
     wt_strain_state st;
-    wt_strain_at(A, B, a, 0, &st);
+    wt__strain_at(A, B, a, 0, &st);
     CHECK_REL(st.circumferential, 0.5, 1e-14, "hoop strain of the wall = r/R_0 - 1 at finite strain");
     CHECK_REL(st.radial, -0.5, 1e-14, "radial strain 1 + du/dR - 1 = -0.5");
     CHECK(st.axial == 0 && st.p_max == st.circumferential, "no axial gradient: principal = coordinate strains");
@@ -75,7 +75,7 @@ static void check_principal(void)
         double dz = ((seed >> 8) % 1000) / 1000.0 * 1.2 - 0.6;
         double R = 0.005;
         wt_strain_state st;
-        wt_strain_at(A, B, R, dz, &st);
+        wt__strain_at(A, B, R, dz, &st);
         /* F in (r, theta, z) and C = F^T F, independently */
         double F[3][3] = {{1 + A - B / (R * R), 0, dz}, {0, 1 + A + B / (R * R), 0}, {0, 0, 1}};
         for (int i = 0; i < 3; i++)
@@ -158,7 +158,7 @@ static void check_stage(void)
     sp.points = pts;
     sp.n_points = 4;
     wt_strain_out *o = NULL;
-    CHECK(wt_strain_run(&sp, t, &o, NULL) == WT_OK && o, "strain stage runs");
+    CHECK(wt__strain_run(&sp, t, &o, NULL) == WT_OK && o, "strain stage runs");
     CHECK(o->n == 7, "wall strains per station");
     CHECK_REL(o->wall.final[3].circumferential, 0.0021 / 0.002 - 1, 1e-12, "final hoop strain at the wall r_p/R_0 - 1");
     CHECK_REL(o->wall.max_over_time[3], 0.006 / 0.002 - 1, 1e-12,
@@ -174,19 +174,19 @@ static void check_stage(void)
     double b = (0.0021 - 0.002) * 0.002;
     CHECK_REL(R1 + b / R1, 0.004, 1e-12, "point at 4 mm: its material came from R with R + u(R) = 4 mm");
     wt_strain_state st;
-    wt_strain_at(0, b, R1, 0, &st);
+    wt__strain_at(0, b, R1, 0, &st);
     CHECK_REL(p1->final.circumferential, st.circumferential, 1e-12, "point strains = the station's field at that material radius");
     CHECK_REL(p3->distance, 0.003 * sqrt(2.0), 1e-12, "distance from the centreline");
     CHECK(p3->station == 2, "nearest station");
     /* the section written from it: nulls where there is no tissue */
-    json_t *j = wt_strain_to_json(o);
+    json_t *j = wt__strain_to_json(o);
     json_t *jp0 = json_array_get(json_object_get(j, "points"), 0);
     CHECK(json_array_size(json_object_get(j, "wall_circumferential")) == 7 &&
               json_is_null(json_object_get(jp0, "max_principal_over_time")) &&
               json_real_value(json_array_get(json_object_get(j, "wall_max_principal_over_time"), 3)) == o->wall.max_over_time[3],
           "strain JSON: series per station, null inside the cavity");
     json_decref(j);
-    wt_strain_out_free(o);
+    wt__strain_out_free(o);
     /* points outside the target */
     wt_target_spec ts;
     memset(&ts, 0, sizeof ts);
@@ -194,20 +194,20 @@ static void check_stage(void)
     ts.layers[0].material = *wt_material_find("gelatin-20");
     ts.layers[0].thickness = 0.05;
     wt_target *tg = NULL;
-    wt_target_create(&ts, &tg, NULL);
+    wt__target_create(&ts, &tg, NULL);
     double out_pts[3][3] = {{0.01, 0, 0}, {-0.001, 0, 0}, {0.06, 0, 0}};
     sp.points = out_pts;
     sp.n_points = 3;
     wt_error err = {0};
-    CHECK(wt_strain_check_points(&sp, tg, &err) == WT_ERANGE && strcmp(err.path, "/cavity/strain/points/1") == 0,
+    CHECK(wt__strain_check_points(&sp, tg, &err) == WT_ERANGE && strcmp(err.path, "/cavity/strain/points/1") == 0,
           "a point in front of the target is rejected at its pointer (%s)", err.path);
     sp.points = out_pts + 2;
     sp.n_points = 1;
     memset(&err, 0, sizeof err);
-    CHECK(wt_strain_check_points(&sp, tg, &err) == WT_ERANGE, "a point behind a finite target is rejected");
-    wt_target_free(tg);
+    CHECK(wt__strain_check_points(&sp, tg, &err) == WT_ERANGE, "a point behind a finite target is rejected");
+    wt__target_free(tg);
     sp.points = NULL;
-    wt_tract_free(t);
+    wt__tract_free(t);
 }
 
 int main(void)

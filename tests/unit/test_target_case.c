@@ -28,21 +28,21 @@ static wt_status parse_target(const char *json, wt_error *err, json_t **res_out)
     }
     json_t *res = json_object();
     wt_parser p;
-    wt_parser_init(&p, err);
-    wt_parser_push(&p, "target");
+    wt__parser_init(&p, err);
+    wt__parser_push(&p, "target");
     wt_target_spec spec;
     memset(&spec, 0, sizeof spec);
-    wt_status s = wt_target_spec_parse(&p, sec, res, &spec);
+    wt_status s = wt__target_spec_parse(&p, sec, res, &spec);
     if (s == WT_OK) { /* what parses must build */
         wt_target *t = NULL;
         wt_error e2 = {0};
-        if (wt_target_create(&spec, &t, &e2) != WT_OK) {
+        if (wt__target_create(&spec, &t, &e2) != WT_OK) {
             printf("# parsed but did not build: %s\n", e2.message);
             s = WT_ESOLVER;
         }
-        wt_target_free(t);
+        wt__target_free(t);
     }
-    wt_target_spec_clear(&spec);
+    wt__target_spec_clear(&spec);
     json_decref(sec);
     if (res_out)
         *res_out = res;
@@ -549,13 +549,13 @@ static void test_examples(void)
         json_t *sec = doc ? json_object_get(doc, "target") : NULL;
         wt_error err = {0};
         wt_parser p;
-        wt_parser_init(&p, &err);
+        wt__parser_init(&p, &err);
         wt_target_spec spec;
         memset(&spec, 0, sizeof spec);
-        wt_status s = sec ? wt_target_spec_parse(&p, sec, NULL, &spec) : WT_EIO;
+        wt_status s = sec ? wt__target_spec_parse(&p, sec, NULL, &spec) : WT_EIO;
         CHECK(s == WT_OK && spec.kind == kinds[i], "example %s: the target section validates (%s)", names[i],
               s ? err.message : "ok");
-        wt_target_spec_clear(&spec);
+        wt__target_spec_clear(&spec);
         json_decref(doc);
     }
 }
@@ -587,7 +587,7 @@ static void run_matches(const char *target, const double *thick, size_t n_want, 
     }
     wt_traj1d t1;
     int ok = json_array_size(lay) <= n_want &&
-             wt_traj1d_solve(L, n_want, 1170 * 0.3048, c->model.stop_speed, 0, &t1, &err) == WT_OK;
+             wt__traj1d_solve(L, n_want, 1170 * 0.3048, c->model.stop_speed, 0, &t1, &err) == WT_OK;
     for (size_t i = 0; ok && i < json_array_size(lay); i++) {
         json_t *o = json_array_get(lay, i);
         ok &= strcmp(json_string_value(json_object_get(o, "region")), regions[i]) == 0;
@@ -595,7 +595,7 @@ static void run_matches(const char *target, const double *thick, size_t n_want, 
     }
     CHECK(ok && fabs(num(pen, "depth_m") - t1.depth) < 1e-9, "%s: 1-DOF crossings and depth %.5g m match hand-built layers",
           what, num(pen, "depth_m"));
-    if (ok) wt_traj1d_clear(&t1);
+    if (ok) wt__traj1d_clear(&t1);
     wt_result_free(r);
     wt_case_free(c);
 }

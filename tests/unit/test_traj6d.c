@@ -11,7 +11,7 @@
  *   asymmetric body with products of inertia, 3-DOF against 6-DOF for a planar motion.
  * - A sphere at normal incidence stays on its line; one launched along the interface of two
  *   layers moves away from the stiffer one (seed section 2.2.6).
- * - Material crossings, cancellation, counters and every error path of wt_traj6d_solve.
+ * - Material crossings, cancellation, counters and every error path of wt__traj6d_solve.
  */
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
@@ -45,7 +45,7 @@ static wt_target *layers(const char *const *names, const double *thick, size_t n
         ts.layers[i].thickness = thick[i];
     }
     wt_target *t = NULL;
-    wt_target_create(&ts, &t, NULL);
+    wt__target_create(&ts, &t, NULL);
     return t;
 }
 
@@ -154,33 +154,33 @@ static void test_integrands(void)
     size_t n = gl_sphere(r, 10, 24, &els);
     wt_traj_rigid b = rigid(REF->mass, wt_v3(0, 0, 0), 1, 1, 1, els, n);
     wt_traj_opts o;
-    wt_traj_opts_default(&o);
+    wt__traj_opts_default(&o);
     o.v_eps = 1e-9;
     const wt_retard *c = &REF->coef;
     for (int law = 0; law < 2; law++) {
         o.area_law = (wt_area_law)law;
         wt_vec3 F, M;
         size_t emb;
-        wt_status s = wt_traj6d_resultant(&b, tg, REF, G20, &o, wt_v3(1.0, 0.2, -0.1), wt_v3(v, 0, 0), wt_v3(0, 0, 0),
+        wt_status s = wt__traj6d_resultant(&b, tg, REF, G20, &o, wt_v3(1.0, 0.2, -0.1), wt_v3(v, 0, 0), wt_v3(0, 0, 0),
                                           ident, &F, &M, &emb, NULL);
-        double want = law ? REF->mass * wt_retard_accel(c, v)
+        double want = law ? REF->mass * wt__retard_accel(c, v)
                           : REF->mass * (c->alpha + 2.0 / 3.0 * c->beta * v + 0.5 * c->gamma * v * v);
         CHECK(s == WT_OK && emb == n, "embedded sphere: every element in the material (%zu of %zu)", emb, n);
-        CHECK_REL(-F.x, want, 1e-12, "%s law: immersed reference sphere integrates to %s", wt_area_law_names[law],
+        CHECK_REL(-F.x, want, 1e-12, "%s law: immersed reference sphere integrates to %s", wt__area_law_names[law],
                   law ? "m_r R(v)" : "m_r (alpha + 2/3 beta v + 1/2 gamma v^2)");
-        CHECK_ABS(hypot(F.y, F.z) / want, 0, 1e-13, "%s law: no lateral force on the sphere", wt_area_law_names[law]);
-        CHECK_ABS(wt_v3_norm(M) / (want * r), 0, 1e-13, "%s law: no moment on the sphere", wt_area_law_names[law]);
+        CHECK_ABS(hypot(F.y, F.z) / want, 0, 1e-13, "%s law: no lateral force on the sphere", wt__area_law_names[law]);
+        CHECK_ABS(wt_v3_norm(M) / (want * r), 0, 1e-13, "%s law: no moment on the sphere", wt__area_law_names[law]);
     }
     /* The same sphere moving along a skew direction: the resultant turns with it. */
     o.area_law = WT_AREA_SPHERE_CONSISTENT;
     wt_vec3 dir = wt_v3_unit(wt_v3(0.3, -0.5, 0.8)), F, M;
-    wt_traj6d_resultant(&b, tg, REF, G20, &o, wt_v3(1.0, 0, 0), wt_v3_scale(dir, v), wt_v3(0, 0, 0), ident, &F, &M,
+    wt__traj6d_resultant(&b, tg, REF, G20, &o, wt_v3(1.0, 0, 0), wt_v3_scale(dir, v), wt_v3(0, 0, 0), ident, &F, &M,
                         NULL, NULL);
-    CHECK_REL(-wt_v3_dot(F, dir), REF->mass * wt_retard_accel(c, v), 2e-3,
+    CHECK_REL(-wt_v3_dot(F, dir), REF->mass * wt__retard_accel(c, v), 2e-3,
               "sphere moving along (0.3, -0.5, 0.8): resultant m_r R(v) (quadrature not aligned, 0.2%%)");
     /* Centre half a radius in front of the target face: the immersed part is the cap x > r/2
      * of the front hemisphere (cos theta > 1/2). */
-    wt_traj6d_resultant(&b, tg, REF, G20, &o, wt_v3(-0.5 * r, 0, 0), wt_v3(v, 0, 0), wt_v3(0, 0, 0), ident, &F, &M,
+    wt__traj6d_resultant(&b, tg, REF, G20, &o, wt_v3(-0.5 * r, 0, 0), wt_v3(v, 0, 0), wt_v3(0, 0, 0), ident, &F, &M,
                         NULL, NULL);
     double c0 = 0.5; /* cap cos(theta) > 1/2 immersed: fractions 1 - c0^(k+1) */
     double want = REF->mass * (c->alpha * (1 - pow(c0, 2)) + c->beta * v * (1 - pow(c0, 3)) +
@@ -195,13 +195,13 @@ static void test_integrands(void)
     for (int law = 0; law < 2; law++) {
         o.area_law = (wt_area_law)law;
         double k[3];
-        wt_traj_area_factors((wt_area_law)law, k);
-        wt_traj6d_resultant(&b, tg, REF, G20, &o, wt_v3(1.0, 0, 0), wt_v3(v, 0, 0), wt_v3(0, 0, 0), ident, &F, &M,
+        wt__traj_area_factors((wt_area_law)law, k);
+        wt__traj6d_resultant(&b, tg, REF, G20, &o, wt_v3(1.0, 0, 0), wt_v3(v, 0, 0), wt_v3(0, 0, 0), ident, &F, &M,
                             NULL, NULL);
         double F0 = REF->mass / s_r * (k[0] * c->alpha + k[1] * c->beta * v + k[2] * c->gamma * v * v) * L * L;
         CHECK_REL(-F.x, F0, 1e-12, "%s law: plate face-on, F = (m_r/S_r)(k_a alpha + k_b beta v + k_g gamma v^2) L^2",
-                  wt_area_law_names[law]);
-        CHECK_REL(M.y, -h * F0, 1e-12, "%s law: plate offset h from G, moment -h F", wt_area_law_names[law]);
+                  wt__area_law_names[law]);
+        CHECK_REL(M.y, -h * F0, 1e-12, "%s law: plate offset h from G, moment -h F", wt__area_law_names[law]);
         /* Spinning in place about y at w: v_n = w z on the half z > 0 (plate through G). */
         wt_traj_rigid b0 = b;
         wt_surface_element *e2;
@@ -209,16 +209,16 @@ static void test_integrands(void)
         b0.els = e2;
         b0.n_els = n2;
         double w = 2.0e4;
-        wt_traj6d_resultant(&b0, tg, REF, G20, &o, wt_v3(1.0, 0, 0), wt_v3(0, 0, 0), wt_v3(0, w, 0), ident, &F, &M,
+        wt__traj6d_resultant(&b0, tg, REF, G20, &o, wt_v3(1.0, 0, 0), wt_v3(0, 0, 0), wt_v3(0, w, 0), ident, &F, &M,
                             NULL, NULL);
         double My = -REF->mass / s_r * L *
                     (k[0] * c->alpha * L * L / 8 + k[1] * c->beta * w * pow(L, 3) / 24 +
                      k[2] * c->gamma * w * w * pow(L, 4) / 64);
-        CHECK_REL(M.y, My, 1e-12, "%s law: plate spinning about y, moment in closed form", wt_area_law_names[law]);
+        CHECK_REL(M.y, My, 1e-12, "%s law: plate spinning about y, moment in closed form", wt__area_law_names[law]);
         free(e2);
     }
     free(els);
-    wt_target_free(tg);
+    wt__target_free(tg);
 }
 
 static wt_body *sphere_body(double D, double m, long n_el)
@@ -231,7 +231,7 @@ static wt_body *sphere_body(double D, double m, long n_el)
     bs.density = NAN;
     bs.surface_elements = n_el;
     wt_body *b = NULL;
-    wt_body_create(&bs, &b, NULL);
+    wt__body_create(&bs, &b, NULL);
     return b;
 }
 
@@ -284,14 +284,14 @@ static void test_sphere_1d(void)
     double D = 0.25 * WT_INCH, m = 1.04e-3, v0 = 1170 * WT_FOOT;
     wt_body *b = sphere_body(D, m, 2000);
     wt_traj_rigid rig;
-    wt_traj_rigid_of_body(b, &rig);
+    wt__traj_rigid_of_body(b, &rig);
     wt_retard law;
-    wt_retard_scale(REF, G20, m, D, G20, WT_BETA_BY_VISCOSITY, &law, NULL);
-    double d1 = wt_retard_depth(&law, v0);
+    wt__retard_scale(REF, G20, m, D, G20, WT_BETA_BY_VISCOSITY, &law, NULL);
+    double d1 = wt__retard_depth(&law, v0);
     wt_traj_opts o;
-    wt_traj_opts_default(&o);
+    wt__traj_opts_default(&o);
     wt_traj tr;
-    wt_traj_init(&tr);
+    wt__traj_init(&tr);
     wt_traj6d_stats st;
     wt_progress pg;
     wt_progress_init(&pg);
@@ -301,7 +301,7 @@ static void test_sphere_1d(void)
     o.dof = 1;
     o.force = WT_FORCE_POINT;
     o.v_eps = 1e-3;
-    wt_status s = wt_traj6d_solve(&rig, tg, REF, G20, &o, &l, &tr, &st, &pg);
+    wt_status s = wt__traj6d_solve(&rig, tg, REF, G20, &o, &l, &tr, &st, &pg);
     CHECK(s == WT_OK, "point law solves (%s)", pg.err.message);
     CHECK_REL(tr.depth, d1, 2e-6, "engine restricted to 1 DOF with the point law: closed-form depth %.5f in",
               d1 / WT_INCH);
@@ -314,22 +314,22 @@ static void test_sphere_1d(void)
     double th2[] = {0.05, INFINITY};
     wt_target *tg2 = layers(g2, th2, 2);
     wt_traj1d_layer L2[2];
-    wt_retard_scale(REF, G20, m, D, wt_material_find("gelatin-20"), WT_BETA_BY_VISCOSITY, &L2[0].coef, NULL);
-    wt_retard_scale(REF, G20, m, D, wt_material_find("gelatin-10"), WT_BETA_BY_VISCOSITY, &L2[1].coef, NULL);
+    wt__retard_scale(REF, G20, m, D, wt_material_find("gelatin-20"), WT_BETA_BY_VISCOSITY, &L2[0].coef, NULL);
+    wt__retard_scale(REF, G20, m, D, wt_material_find("gelatin-10"), WT_BETA_BY_VISCOSITY, &L2[1].coef, NULL);
     L2[0].thickness = 0.05;
     L2[1].thickness = INFINITY;
     wt_traj1d t1;
-    wt_traj1d_solve(L2, 2, v0, 0.1, 0, &t1, NULL);
-    s = wt_traj6d_solve(&rig, tg2, REF, G20, &o, &l, &tr, NULL, NULL);
+    wt__traj1d_solve(L2, 2, v0, 0.1, 0, &t1, NULL);
+    s = wt__traj6d_solve(&rig, tg2, REF, G20, &o, &l, &tr, NULL, NULL);
     CHECK(s == WT_OK && fabs(tr.depth / t1.depth - 1) < 2e-6, "point law through two layers: traj1d depth %.5f in (got %.5f)",
           t1.depth / WT_INCH, tr.depth / WT_INCH);
-    wt_traj1d_clear(&t1);
+    wt__traj1d_clear(&t1);
 
     /* The surface law on the sphere, 6 DOF and 1 DOF, normal incidence. */
     o.force = WT_FORCE_SURFACE;
     o.v_eps = WT_TRAJ_DEFAULT_V_EPS;
     o.dof = 6;
-    s = wt_traj6d_solve(&rig, tg, REF, G20, &o, &l, &tr, &st, NULL);
+    s = wt__traj6d_solve(&rig, tg, REF, G20, &o, &l, &tr, &st, NULL);
     double d6 = tr.depth;
     CHECK(s == WT_OK, "6-DOF sphere solves");
     CHECK_REL(d6, d1, 0.01, "6-DOF sphere at normal incidence: 1-D depth within 1%% (%.4f vs %.4f in)", d6 / WT_INCH,
@@ -342,7 +342,7 @@ static void test_sphere_1d(void)
           tr.time);
     CHECK(tr.n_key_points == rig.n_extra && rig.n_extra >= 4 && tr.key_points == rig.extra_points, "key points carried to the record");
     o.dof = 1;
-    s = wt_traj6d_solve(&rig, tg, REF, G20, &o, &l, &tr, NULL, NULL);
+    s = wt__traj6d_solve(&rig, tg, REF, G20, &o, &l, &tr, NULL, NULL);
     CHECK(s == WT_OK && fabs(tr.depth / d6 - 1) < 1e-6, "surface law restricted to 1 DOF: the 6-DOF sphere's depth");
 
     /* The entry against the 1-D model with exact cap immersion, on a Gauss-Legendre sphere (whose
@@ -357,7 +357,7 @@ static void test_sphere_1d(void)
         gr.inertia[0][0] = gr.inertia[1][1] = gr.inertia[2][2] = 0.4 * m * 0.25 * D * D;
         gr.extra_points = nose;
         gr.n_extra = 4;
-        s = wt_traj6d_solve(&gr, tg, REF, G20, &o, &l, &tr, NULL, NULL);
+        s = wt__traj6d_solve(&gr, tg, REF, G20, &o, &l, &tr, NULL, NULL);
         err_gl[k] = fabs(tr.depth / dc - 1);
         CHECK(s == WT_OK && err_gl[k] < (k ? 2e-5 : 1e-4),
               "Gauss-Legendre sphere (%zu elements) against the 1-D model with exact cap immersion %.5f in: %.5f in",
@@ -369,7 +369,7 @@ static void test_sphere_1d(void)
     CHECK_REL(d6, dc, 2e-4, "body.c sphere (default v_eps) against the cap model: within 0.02%% (%.5f in)", d6 / WT_INCH);
     /* Crossings of the centre of mass through two layers. */
     o.dof = 6;
-    s = wt_traj6d_solve(&rig, tg2, REF, G20, &o, &l, &tr, NULL, NULL);
+    s = wt__traj6d_solve(&rig, tg2, REF, G20, &o, &l, &tr, NULL, NULL);
     CHECK(s == WT_OK && tr.n_cross == 2 && tr.cross[0].material == 0 && tr.cross[1].material == 1,
           "two layers: two material segments of the centre of mass");
     if (tr.n_cross == 2) {
@@ -378,15 +378,15 @@ static void test_sphere_1d(void)
         CHECK(tr.cross[1].t_in == tr.cross[0].t_out && tr.cross[1].v_in < tr.cross[0].v_in, "segments join");
     }
     /* The record as JSON. */
-    json_t *j = wt_traj_to_json(&tr, tg2);
+    json_t *j = wt__traj_to_json(&tr, tg2);
     CHECK(json_array_size(json_object_get(j, "key_point_0_m")) == tr.n &&
               json_array_size(json_object_get(j, "position_m")) == tr.n,
           "trajectory JSON: key-point series beside the samples");
     json_decref(j);
-    wt_traj_clear(&tr);
-    wt_target_free(tg);
-    wt_target_free(tg2);
-    wt_body_free(b);
+    wt__traj_clear(&tr);
+    wt__target_free(tg);
+    wt__target_free(tg2);
+    wt__body_free(b);
 }
 
 static double kinetic(const wt_traj_rigid *b, const wt_traj_sample *s)
@@ -414,12 +414,12 @@ static void test_dynamics(void)
     double inf[] = {INFINITY};
     wt_target *tg = layers(g, inf, 1);
     wt_traj_opts o;
-    wt_traj_opts_default(&o);
+    wt__traj_opts_default(&o);
     wt_traj tr;
-    wt_traj_init(&tr);
+    wt__traj_init(&tr);
     wt_traj6d_stats st;
     wt_traj_launch l = launch(wt_v3(0, 0.001, 0), wt_v3(1, 0, 0), 250, 10 * M_PI / 180, wt_v3(50, -80, 120));
-    wt_status s = wt_traj6d_solve(&b, tg, REF, G20, &o, &l, &tr, &st, NULL);
+    wt_status s = wt__traj6d_solve(&b, tg, REF, G20, &o, &l, &tr, &st, NULL);
     CHECK(s == WT_OK, "tumbling box solves (%ld steps)", st.steps);
     double ke0 = 0.5 * m * 250 * 250 + 0.5 * wt_v3_dot(l.spin, wt_m3_apply(b.inertia, l.spin));
     CHECK_REL(-tr.s[tr.n - 1].work, tr.kinetic_energy_lost, 1e-6,
@@ -443,15 +443,15 @@ static void test_dynamics(void)
                              m / 12 * (a * a + bb * bb), els, n);
     wt_traj_launch lp = launch(wt_v3(0, 0, 0), wt_v3(1, 0, 0), 250, 10 * M_PI / 180, wt_v3(0, 0, 300));
     o.dof = 6;
-    s = wt_traj6d_solve(&bp, tg, REF, G20, &o, &lp, &tr, NULL, NULL);
+    s = wt__traj6d_solve(&bp, tg, REF, G20, &o, &lp, &tr, NULL, NULL);
     double d6 = tr.depth, y6 = tr.s[tr.n - 1].x.y, z6 = tr.s[tr.n - 1].x.z;
     o.dof = 3;
-    wt_status s3 = wt_traj6d_solve(&bp, tg, REF, G20, &o, &lp, &tr, NULL, NULL);
+    wt_status s3 = wt__traj6d_solve(&bp, tg, REF, G20, &o, &lp, &tr, NULL, NULL);
     CHECK(s == WT_OK && s3 == WT_OK && fabs(tr.depth / d6 - 1) < 1e-6 && fabs(tr.s[tr.n - 1].x.y - y6) < 2e-5 * fabs(y6),
           "3-DOF = 6-DOF for a planar motion (depth %.5f / %.5f in, y %.5f / %.5f in)", tr.depth / WT_INCH,
           d6 / WT_INCH, tr.s[tr.n - 1].x.y / WT_INCH, y6 / WT_INCH);
     CHECK_ABS(z6, 0, 1e-9 * d6, "the 6-DOF planar motion stays in z = 0");
-    wt_target_free(tg);
+    wt__target_free(tg);
 
     /* Torque-free: a symmetric top through a layer that resists nothing. */
     wt_target_spec ts;
@@ -461,14 +461,14 @@ static void test_dynamics(void)
     ts.layers[0].material.fluid = 1;
     ts.layers[0].thickness = 0.05;
     wt_target *gh = NULL;
-    wt_target_create(&ts, &gh, NULL);
+    wt__target_create(&ts, &gh, NULL);
     double Ia = 2e-8, It = 5e-8, wa = 3000, wt0 = 800;
     wt_traj_rigid top = rigid(m, wt_v3(0.5 * a, 0, 0), Ia, It, It, els, n);
     wt_traj_launch lt = launch(wt_v3(0, 0, 0), wt_v3(1, 0, 0), 50, 0, wt_v3(wa, wt0, 0));
     o.dof = 6;
-    s = wt_traj6d_solve(&top, gh, REF, G20, &o, &lt, &tr, &st, NULL);
+    s = wt__traj6d_solve(&top, gh, REF, G20, &o, &lt, &tr, &st, NULL);
     CHECK(s == WT_OK && tr.outcome == WT_OUTCOME_PERFORATED, "torque-free flight through a ghost layer exits (%s)",
-          s == WT_OK ? wt_outcome_names[tr.outcome] : "error");
+          s == WT_OK ? wt__outcome_names[tr.outcome] : "error");
     const wt_traj_sample *e = &tr.s[tr.n - 1];
     double lam = (Ia - It) * wa / It, T = e->t;
     CHECK_REL(e->omega.x, wa, 1e-12, "symmetric top: spin about the symmetry axis constant");
@@ -483,7 +483,7 @@ static void test_dynamics(void)
     /* Asymmetric body with products of inertia: energy and |H| conserved. */
     o.rtol = 1e-10;
     wt_traj_launch la = launch(wt_v3(0, 0, 0), wt_v3(1, 0, 0), 50, 0.3, wt_v3(900, -1500, 2500));
-    s = wt_traj6d_solve(&b, gh, REF, G20, &o, &la, &tr, &st, NULL);
+    s = wt__traj6d_solve(&b, gh, REF, G20, &o, &la, &tr, &st, NULL);
     e = &tr.s[tr.n - 1];
     wt_vec3 Iw0 = wt_m3_apply(b.inertia, tr.s[0].omega), Iw1 = wt_m3_apply(b.inertia, e->omega);
     CHECK(s == WT_OK, "asymmetric torque-free body solves");
@@ -494,8 +494,8 @@ static void test_dynamics(void)
               "asymmetric body: angular momentum vector conserved in the target frame");
     CHECK(wt_v3_norm(wt_v3_sub(e->omega, tr.s[0].omega)) > 0.1 * wt_v3_norm(e->omega),
           "asymmetric body: the body-axis angular velocity does change (Euler coupling active)");
-    wt_target_free(gh);
-    wt_traj_clear(&tr);
+    wt__target_free(gh);
+    wt__traj_clear(&tr);
     free(els);
 }
 
@@ -510,20 +510,20 @@ static void test_interface(void)
     size_t ng = gl_sphere(0.5 * D, 16, 32, &gel);
     wt_traj_rigid rig = rigid(m, wt_v3(0, 0, 0), 0.1 * m * D * D, 0.1 * m * D * D, 0.1 * m * D * D, gel, ng);
     wt_traj_opts o;
-    wt_traj_opts_default(&o);
+    wt__traj_opts_default(&o);
     wt_traj tr;
-    wt_traj_init(&tr);
+    wt__traj_init(&tr);
     wt_traj_launch l = launch(wt_v3(X, 0, 0), wt_v3(0, 1, 0), 200, 0, wt_v3(0, 0, 0));
-    wt_status s = wt_traj6d_solve(&rig, tg, REF, G20, &o, &l, &tr, NULL, NULL);
+    wt_status s = wt__traj6d_solve(&rig, tg, REF, G20, &o, &l, &tr, NULL, NULL);
     const wt_traj_sample *e = &tr.s[tr.n - 1];
     CHECK(s == WT_OK, "sphere along the interface solves (starts embedded)");
     CHECK(e->x.x - X > 0.02 * tr.depth && tr.lateral_deviation > 0,
           "along the interface the sphere deflects away from the stiffer layer (+x by %.3f in over %.3f in)",
           (e->x.x - X) / WT_INCH, tr.depth / WT_INCH);
     CHECK_ABS(e->x.z, 0, 1e-9 * tr.depth, "and stays in the plane of its velocity and the interface normal");
-    wt_traj_clear(&tr);
+    wt__traj_clear(&tr);
     free(gel);
-    wt_target_free(tg);
+    wt__target_free(tg);
 }
 
 static atomic_int cancel_flag;
@@ -542,22 +542,22 @@ static void test_errors(void)
     wt_target *tg = layers(g, inf, 1);
     wt_body *b = sphere_body(0.005, 1e-3, 500);
     wt_traj_rigid rig;
-    wt_traj_rigid_of_body(b, &rig);
+    wt__traj_rigid_of_body(b, &rig);
     wt_traj tr;
-    wt_traj_init(&tr);
+    wt__traj_init(&tr);
     wt_progress pg;
     wt_traj_launch l = launch(wt_v3(0, 0, 0), wt_v3(1, 0, 0), 200, 0, wt_v3(0, 0, 0));
     wt_traj_opts o;
 #define EXPECT(setup, want, path_, what)                                                                       \
     do {                                                                                                       \
-        wt_traj_opts_default(&o);                                                                              \
+        wt__traj_opts_default(&o);                                                                              \
         wt_traj_launch L = l;                                                                                  \
         wt_traj_rigid R = rig;                                                                                 \
         (void)L;                                                                                               \
         (void)R;                                                                                               \
         setup;                                                                                                 \
         wt_progress_init(&pg);                                                                                 \
-        wt_status s_ = wt_traj6d_solve(&R, tg, REF, G20, &o, &L, &tr, NULL, &pg);                              \
+        wt_status s_ = wt__traj6d_solve(&R, tg, REF, G20, &o, &L, &tr, NULL, &pg);                              \
         CHECK(s_ == (want) && strcmp(pg.err.path, path_) == 0, "%s: status %d at '%s' (%s)", what, s_,        \
               pg.err.path, pg.err.message);                                                                    \
     } while (0)
@@ -582,39 +582,39 @@ static void test_errors(void)
            "a line of flight that never meets the target rejected");
     EXPECT(o.max_time = 1e-5, WT_ENOCONV, "/model/max_time", "a flight longer than max_time is an error");
     /* Cancellation through the progress callback. */
-    wt_traj_opts_default(&o);
+    wt__traj_opts_default(&o);
     wt_progress_init(&pg);
     cancel_flag = 0;
     pg.cancel = &cancel_flag;
     pg.report = cancel_cb;
-    wt_status s = wt_traj6d_solve(&rig, tg, REF, G20, &o, &l, &tr, NULL, &pg);
+    wt_status s = wt__traj6d_solve(&rig, tg, REF, G20, &o, &l, &tr, NULL, &pg);
     CHECK(s == WT_ECANCELED && cancel_flag, "raising the cancel flag mid-flight stops the solve");
-    /* wt_traj6d_resultant shares the option checks. */
+    /* wt__traj6d_resultant shares the option checks. */
     const double I3[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     wt_vec3 F, M;
     wt_error err = {0};
-    wt_traj_opts_default(&o);
+    wt__traj_opts_default(&o);
     o.v_eps = -1;
-    CHECK(wt_traj6d_resultant(&rig, tg, REF, G20, &o, wt_v3(0, 0, 0), wt_v3(1, 0, 0), wt_v3(0, 0, 0), I3, &F, &M, NULL,
+    CHECK(wt__traj6d_resultant(&rig, tg, REF, G20, &o, wt_v3(0, 0, 0), wt_v3(1, 0, 0), wt_v3(0, 0, 0), I3, &F, &M, NULL,
                               &err) == WT_ERANGE,
           "resultant: bad options rejected");
-    wt_traj_clear(&tr);
-    wt_body_free(b);
-    wt_target_free(tg);
+    wt__traj_clear(&tr);
+    wt__body_free(b);
+    wt__target_free(tg);
 }
 
 static void test_names(void)
 {
     double k[3];
-    wt_traj_area_factors(WT_AREA_SEED, k);
+    wt__traj_area_factors(WT_AREA_SEED, k);
     CHECK(k[0] == 1 && k[1] == 1 && k[2] == 1, "seed area law: factors 1, 1, 1");
-    wt_traj_area_factors(WT_AREA_SPHERE_CONSISTENT, k);
+    wt__traj_area_factors(WT_AREA_SPHERE_CONSISTENT, k);
     CHECK(k[0] == 1 && k[1] == 1.5 && k[2] == 2, "sphere-consistent area law: factors 1, 3/2, 2");
-    CHECK(strcmp(wt_area_law_names[WT_AREA_SEED], "seed") == 0 &&
-              strcmp(wt_area_law_names[WT_AREA_SPHERE_CONSISTENT], "sphere_consistent") == 0 &&
-              !wt_area_law_names[WT_AREA_COUNT],
+    CHECK(strcmp(wt__area_law_names[WT_AREA_SEED], "seed") == 0 &&
+              strcmp(wt__area_law_names[WT_AREA_SPHERE_CONSISTENT], "sphere_consistent") == 0 &&
+              !wt__area_law_names[WT_AREA_COUNT],
           "area law names");
-    CHECK(strcmp(wt_outcome_names[WT_OUTCOME_RICOCHET], "ricochet") == 0, "outcome names include ricochet");
+    CHECK(strcmp(wt__outcome_names[WT_OUTCOME_RICOCHET], "ricochet") == 0, "outcome names include ricochet");
 }
 
 /* The engine through wt_run: result keys, and the trajectory exported as CSV and VTK. */

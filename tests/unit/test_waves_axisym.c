@@ -5,7 +5,7 @@
  * sum), the transient solver (exact Duhamel: independence of the step, quasi-static limit),
  * the influence method, the moving load, the trajectory coupling, viscoelastic tissue (the
  * near-elastic limit, a single mode's decay and frequency by Prony's method against
- * wt_sls_omega, creep to the relaxed static solution), the dispatcher and every error path. */
+ * wt__sls_omega, creep to the relaxed static solution), the dispatcher and every error path. */
 #include <gsl/gsl_complex_math.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_multifit.h>
@@ -35,7 +35,7 @@ static const wt_axisym_geom table_geom = {0.25 * IN, 3 * IN, 4 * IN, 4.5e4 * PSI
 static void test_speeds(void)
 {
     wt_axisym_lame L;
-    CHECK_STATUS(wt_axisym_lame_of(&table_geom, &L, NULL), WT_OK, "Table A-1 material accepted");
+    CHECK_STATUS(wt__axisym_lame_of(&table_geom, &L, NULL), WT_OK, "Table A-1 material accepted");
     CHECK_REL(L.cd / IN, 6.74e4, 2e-3, "c_d = 6.74e4 in/s (seed Table I): %.5g", L.cd / IN);
     CHECK_REL(L.cs / IN, 1.322e4, 2e-3, "c_s = 1.322e4 in/s (seed Table I): %.5g", L.cs / IN);
     CHECK_REL(L.lambda / L.mu, 24.0, 1e-12, "lambda / mu = 24 at nu = 0.48");
@@ -44,7 +44,7 @@ static void test_speeds(void)
 static void test_secular(void)
 {
     wt_axisym_lame L;
-    wt_axisym_lame_of(&table_geom, &L, NULL);
+    wt__axisym_lame_of(&table_geom, &L, NULL);
     for (int m = 3; m <= 30; m *= 10) {
         double k = m * M_PI / table_geom.length;
         double cut[2] = {k * L.cs, k * L.cd};
@@ -55,8 +55,8 @@ static void test_secular(void)
             int same_sign = 1;
             for (int e = 0; e < 2; e++) {
                 double eps = e ? 1e-14 : 1e-8;
-                double lo = wt_axisym_secular(&table_geom, k, cut[c] * (1 - eps), NULL);
-                double hi = wt_axisym_secular(&table_geom, k, cut[c] * (1 + eps), NULL);
+                double lo = wt__axisym_secular(&table_geom, k, cut[c] * (1 - eps), NULL);
+                double hi = wt__axisym_secular(&table_geom, k, cut[c] * (1 + eps), NULL);
                 jump[e] = fabs(hi - lo) / fabs(hi);
                 same_sign &= (lo < 0) == (hi < 0);
             }
@@ -67,11 +67,11 @@ static void test_secular(void)
         }
     }
     double rc = -1;
-    CHECK(isfinite(wt_axisym_secular(&table_geom, 100.0, 1e5, &rc)) && rc > 0 && rc <= 1,
+    CHECK(isfinite(wt__axisym_secular(&table_geom, 100.0, 1e5, &rc)) && rc > 0 && rc <= 1,
           "rcond in (0, 1]: %.3g", rc);
     wt_axisym_geom bad = table_geom;
     bad.nu = 0.5;
-    CHECK(isnan(wt_axisym_secular(&bad, 100.0, 1e5, NULL)), "secular of nu = 0.5 is NaN");
+    CHECK(isnan(wt__axisym_secular(&bad, 100.0, 1e5, NULL)), "secular of nu = 0.5 is NaN");
 }
 
 static void test_roots_scan_independent(void)
@@ -79,11 +79,11 @@ static void test_roots_scan_independent(void)
     /* m = 800: the two surface waves (inner, outer) and the roots crowded within 1e-5 of the
      * shear cut-off, the same whatever the scan density */
     wt_axisym_lame L;
-    wt_axisym_lame_of(&table_geom, &L, NULL);
+    wt__axisym_lame_of(&table_geom, &L, NULL);
     double k = 800 * M_PI / table_geom.length, a[6], b[6], c[6];
-    CHECK_STATUS(wt_axisym_roots(&table_geom, k, 6, 1, a, NULL, NULL), WT_OK, "m=800 coarse scan");
-    CHECK_STATUS(wt_axisym_roots(&table_geom, k, 6, 8, b, NULL, NULL), WT_OK, "m=800 default scan");
-    CHECK_STATUS(wt_axisym_roots(&table_geom, k, 6, 32, c, NULL, NULL), WT_OK, "m=800 fine scan");
+    CHECK_STATUS(wt__axisym_roots(&table_geom, k, 6, 1, a, NULL, NULL), WT_OK, "m=800 coarse scan");
+    CHECK_STATUS(wt__axisym_roots(&table_geom, k, 6, 8, b, NULL, NULL), WT_OK, "m=800 default scan");
+    CHECK_STATUS(wt__axisym_roots(&table_geom, k, 6, 32, c, NULL, NULL), WT_OK, "m=800 fine scan");
     double worst = 0;
     for (int j = 0; j < 6; j++) worst = fmax(worst, fmax(fabs(a[j] - c[j]), fabs(b[j] - c[j])) / c[j]);
     CHECK(worst < 1e-12, "m=800: roots independent of the scan density (%.1e)", worst);
@@ -93,8 +93,8 @@ static void test_roots_scan_independent(void)
           a[1] / (k * L.cs), cr);
     CHECK(c[2] > k * L.cs && c[2] < k * L.cs * (1 + 1e-5), "m=800: first root above the cut-off at 1 + %.1e",
           c[2] / (k * L.cs) - 1);
-    CHECK_STATUS(wt_axisym_roots(&table_geom, -1.0, 3, 8, a, NULL, NULL), WT_EINVAL, "kz <= 0 rejected");
-    CHECK_STATUS(wt_axisym_roots(&table_geom, k, 0, 8, a, NULL, NULL), WT_EINVAL, "n = 0 rejected");
+    CHECK_STATUS(wt__axisym_roots(&table_geom, -1.0, 3, 8, a, NULL, NULL), WT_EINVAL, "kz <= 0 rejected");
+    CHECK_STATUS(wt__axisym_roots(&table_geom, k, 0, 8, a, NULL, NULL), WT_EINVAL, "n = 0 rejected");
 }
 
 /* The k -> 0 limit: plane-strain radial modes (free-free, C7 with sigma_rr = 0 on both
@@ -123,9 +123,9 @@ static void test_plane_limit(void)
     wt_axisym_geom g = table_geom;
     g.length = 200.0; /* m = 1: k = pi / 200 m */
     wt_axisym_lame L;
-    wt_axisym_lame_of(&g, &L, NULL);
+    wt__axisym_lame_of(&g, &L, NULL);
     double k = M_PI / g.length, om[13];
-    CHECK_STATUS(wt_axisym_roots(&g, k, 13, 0, om, NULL, NULL), WT_OK, "long cylinder roots");
+    CHECK_STATUS(wt__axisym_roots(&g, k, 13, 0, om, NULL, NULL), WT_OK, "long cylinder roots");
     /* reference: brackets of both families on a fine grid, merged */
     double ref[40];
     int nref = 0;
@@ -161,23 +161,23 @@ static void test_plane_limit(void)
 static void test_modes(void)
 {
     wt_axisym_modes *md = NULL;
-    CHECK_STATUS(wt_axisym_modes_create(&table_geom, 6, 16, 0, &md, NULL), WT_OK, "6 x 16 modes");
-    CHECK(wt_axisym_modes_count(md) == 96, "96 modes");
+    CHECK_STATUS(wt__axisym_modes_create(&table_geom, 6, 16, 0, &md, NULL), WT_OK, "6 x 16 modes");
+    CHECK(wt__axisym_modes_count(md) == 96, "96 modes");
     wt_axisym_lame L;
-    wt_axisym_lame_of(&table_geom, &L, NULL);
+    wt__axisym_lame_of(&table_geom, &L, NULL);
     double target = 0.5 * (table_geom.r_outer * table_geom.r_outer - table_geom.r_inner * table_geom.r_inner);
     double worst_norm = 0, worst_bc = 0, worst_orth = 0;
-    for (size_t i = 0; i < wt_axisym_modes_count(md); i++) {
-        const wt_axisym_mode *mo = wt_axisym_modes_get(md, i);
-        worst_norm = fmax(worst_norm, fabs(wt_axisym_mode_radial_norm_quad(&table_geom, mo) - target) / target);
+    for (size_t i = 0; i < wt__axisym_modes_count(md); i++) {
+        const wt_axisym_mode *mo = wt__axisym_modes_get(md, i);
+        worst_norm = fmax(worst_norm, fabs(wt__axisym_mode_radial_norm_quad(&table_geom, mo) - target) / target);
         double fi[6], fo[6], fm[6];
-        wt_axisym_mode_radial(&table_geom, mo, table_geom.r_inner, fi);
-        wt_axisym_mode_radial(&table_geom, mo, table_geom.r_outer, fo);
-        wt_axisym_mode_radial(&table_geom, mo, 0.5 * (table_geom.r_inner + table_geom.r_outer), fm);
+        wt__axisym_mode_radial(&table_geom, mo, table_geom.r_inner, fi);
+        wt__axisym_mode_radial(&table_geom, mo, table_geom.r_outer, fo);
+        wt__axisym_mode_radial(&table_geom, mo, 0.5 * (table_geom.r_inner + table_geom.r_outer), fm);
         double scale = L.mu * (fabs(fm[0]) + fabs(fm[1])) * mo->omega / L.cs + fabs(fm[2]) + fabs(fm[5]);
         double bc = fmax(fmax(fabs(fi[2]), fabs(fi[5])), fmax(fabs(fo[2]), fabs(fo[5])));
         worst_bc = fmax(worst_bc, bc / scale);
-        CHECK(i == 0 || mo->m > wt_axisym_modes_get(md, i - 1)->m || mo->omega > wt_axisym_modes_get(md, i - 1)->omega,
+        CHECK(i == 0 || mo->m > wt__axisym_modes_get(md, i - 1)->m || mo->omega > wt__axisym_modes_get(md, i - 1)->omega,
               "mode %zu ordered (m=%d j=%d)", i, mo->m, mo->j);
     }
     CHECK(worst_norm < 1e-7, "modal norm by reciprocity = Gauss-Legendre quadrature, %.1e", worst_norm);
@@ -185,35 +185,35 @@ static void test_modes(void)
     /* orthogonality within one m (different m are orthogonal through sin/cos) */
     for (size_t i = 0; i < 16; i++)
         for (size_t j = i + 1; j < 16; j++) {
-            const wt_axisym_mode *a = wt_axisym_modes_get(md, 16 + i), *b = wt_axisym_modes_get(md, 16 + j);
+            const wt_axisym_mode *a = wt__axisym_modes_get(md, 16 + i), *b = wt__axisym_modes_get(md, 16 + j);
             /* composite Simpson on a fine grid: int (ua ub + wa wb) r dr */
             int n = 4000;
             double h = (table_geom.r_outer - table_geom.r_inner) / n, s = 0;
             for (int q = 0; q <= n; q++) {
                 double r = table_geom.r_inner + q * h, fa[6], fb[6];
-                wt_axisym_mode_radial(&table_geom, a, r, fa);
-                wt_axisym_mode_radial(&table_geom, b, r, fb);
+                wt__axisym_mode_radial(&table_geom, a, r, fa);
+                wt__axisym_mode_radial(&table_geom, b, r, fb);
                 double wq = (q == 0 || q == n) ? 1 : (q % 2 ? 4 : 2);
                 s += wq * (fa[0] * fb[0] + fa[1] * fb[1]) * r;
             }
             worst_orth = fmax(worst_orth, fabs(s * h / 3) / target);
         }
     CHECK(worst_orth < 1e-6, "m=2: modes mutually orthogonal, max |<a,b>| / N = %.1e", worst_orth);
-    const wt_axisym_mode *mo = wt_axisym_modes_get(md, 0);
+    const wt_axisym_mode *mo = wt__axisym_modes_get(md, 0);
     CHECK(mo->u_inner >= 0 && fabs(mo->norm - M_PI * table_geom.length * target) < 1e-12 * mo->norm,
           "sign convention and N = pi l int |Phi|^2 r dr");
-    CHECK(wt_axisym_modes_get(md, 96) == NULL && wt_axisym_modes_geom(md)->r_outer == table_geom.r_outer, "accessors");
-    wt_axisym_modes_free(md);
-    wt_axisym_modes_free(NULL);
-    CHECK_STATUS(wt_axisym_modes_create(&table_geom, 0, 4, 0, &md, NULL), WT_EINVAL, "0 axial modes rejected");
+    CHECK(wt__axisym_modes_get(md, 96) == NULL && wt__axisym_modes_geom(md)->r_outer == table_geom.r_outer, "accessors");
+    wt__axisym_modes_free(md);
+    wt__axisym_modes_free(NULL);
+    CHECK_STATUS(wt__axisym_modes_create(&table_geom, 0, 4, 0, &md, NULL), WT_EINVAL, "0 axial modes rejected");
     wt_axisym_geom bad = table_geom;
     bad.r_outer = bad.r_inner;
-    CHECK_STATUS(wt_axisym_modes_create(&bad, 2, 4, 0, &md, NULL), WT_ERANGE, "r_outer <= r_inner rejected");
+    CHECK_STATUS(wt__axisym_modes_create(&bad, 2, 4, 0, &md, NULL), WT_ERANGE, "r_outer <= r_inner rejected");
     atomic_int cancel = 1;
     wt_progress pg;
     wt_progress_init(&pg);
     pg.cancel = &cancel;
-    CHECK_STATUS(wt_axisym_modes_create(&table_geom, 4, 4, 0, &md, &pg), WT_ECANCELED, "cancel flag honoured");
+    CHECK_STATUS(wt__axisym_modes_create(&table_geom, 4, 4, 0, &md, &pg), WT_ECANCELED, "cancel flag honoured");
 }
 
 /* Navier residual of a radial field (problem-1 convention) by central differences. */
@@ -221,7 +221,7 @@ static double navier_residual(const wt_axisym_geom *g, double k, double om, doub
                               void (*fn)(const void *, double, double[6]), const void *ctx)
 {
     wt_axisym_lame L;
-    wt_axisym_lame_of(g, &L, NULL);
+    wt__axisym_lame_of(g, &L, NULL);
     double h = 1e-5 * (g->r_outer - g->r_inner), f0[6], fp[6], fm[6];
     fn(ctx, r, f0);
     fn(ctx, r + h, fp);
@@ -239,13 +239,13 @@ typedef struct { const wt_axisym_geom *g; double k; double coef[4]; } stat_ctx;
 static void stat_fn(const void *c, double r, double out[6])
 {
     const stat_ctx *s = c;
-    wt_axisym_static_radial(s->g, s->k, s->coef, r, out);
+    wt__axisym_static_radial(s->g, s->k, s->coef, r, out);
 }
 typedef struct { const wt_axisym_geom *g; const wt_axisym_mode *mo; } mode_ctx;
 static void mode_fn(const void *c, double r, double out[6])
 {
     const mode_ctx *s = c;
-    wt_axisym_mode_radial(s->g, s->mo, r, out);
+    wt__axisym_mode_radial(s->g, s->mo, r, out);
 }
 
 static void test_static(void)
@@ -254,15 +254,15 @@ static void test_static(void)
     for (int pb = 1; pb <= 2; pb++)
         for (int m = 1; m <= 100; m *= 10) {
             stat_ctx c = {g, m * M_PI / g->length, {0}};
-            CHECK_STATUS(wt_axisym_static_coef(g, c.k, pb, c.coef), WT_OK, "problem %d m=%d static solve", pb, m);
+            CHECK_STATUS(wt__axisym_static_coef(g, c.k, pb, c.coef), WT_OK, "problem %d m=%d static solve", pb, m);
             double worst = 0;
             for (int i = 1; i < 10; i++)
                 worst = fmax(worst, navier_residual(g, c.k, 0.0, g->r_inner + 0.1 * i * (g->r_outer - g->r_inner),
                                                     stat_fn, &c));
             CHECK(worst < 1e-6, "problem %d m=%d: static solution (A5) satisfies the Navier equations, %.1e", pb, m, worst);
             double fi[6], fo[6];
-            wt_axisym_static_radial(g, c.k, c.coef, g->r_inner, fi);
-            wt_axisym_static_radial(g, c.k, c.coef, g->r_outer, fo);
+            wt__axisym_static_radial(g, c.k, c.coef, g->r_inner, fi);
+            wt__axisym_static_radial(g, c.k, c.coef, g->r_outer, fo);
             if (pb == 1)
                 CHECK(fabs(fi[2] + 1) < 1e-9 && fabs(fi[5]) < 1e-9 && fabs(fo[2]) < 1e-9 && fabs(fo[5]) < 1e-9,
                       "problem 1 m=%d: sigma_rr = -1, tau = 0 at r_p; free at r_o (A7)", m);
@@ -271,54 +271,54 @@ static void test_static(void)
                       "problem 2 m=%d: sigma_rr = 0, tau_bar = 1 at r_p; free at r_o (A7)", m);
         }
     wt_axisym_modes *md;
-    wt_axisym_modes_create(g, 3, 4, 0, &md, NULL);
+    wt__axisym_modes_create(g, 3, 4, 0, &md, NULL);
     double worst = 0;
-    for (size_t i = 0; i < wt_axisym_modes_count(md); i++) {
-        mode_ctx c = {g, wt_axisym_modes_get(md, i)};
+    for (size_t i = 0; i < wt__axisym_modes_count(md); i++) {
+        mode_ctx c = {g, wt__axisym_modes_get(md, i)};
         for (int q = 1; q < 6; q++)
             worst = fmax(worst, navier_residual(g, c.mo->kz, c.mo->omega,
                                                 g->r_inner + q / 6.0 * (g->r_outer - g->r_inner), mode_fn, &c));
     }
     CHECK(worst < 1e-5, "modes satisfy the dynamic Navier equations (2-3), %.1e", worst);
     /* the modal sum of the static solution converges to it (N_a = F / (rho w^2)) */
-    wt_axisym_modes_free(md);
-    wt_axisym_modes_create(g, 4, 120, 0, &md, NULL);
+    wt__axisym_modes_free(md);
+    wt__axisym_modes_create(g, 4, 120, 0, &md, NULL);
     wt_axisym_lame L;
-    wt_axisym_lame_of(g, &L, NULL);
+    wt__axisym_lame_of(g, &L, NULL);
     double z1 = 1.5 * IN, z2 = 2.5 * IN, zs = 1.8 * IN, r = 0.4 * IN, su = 0, sw = 0, out[6];
-    for (size_t i = 0; i < wt_axisym_modes_count(md); i++) {
-        const wt_axisym_mode *mo = wt_axisym_modes_get(md, i);
+    for (size_t i = 0; i < wt__axisym_modes_count(md); i++) {
+        const wt_axisym_mode *mo = wt__axisym_modes_get(md, i);
         double k = mo->kz, f[6];
-        wt_axisym_mode_radial(g, mo, r, f);
+        wt__axisym_mode_radial(g, mo, r, f);
         double F = 2 * M_PI * g->r_inner * mo->u_inner * (cos(k * z1) - cos(k * z2)) / k;
         double a = F / (L.rho * mo->norm * mo->omega * mo->omega);
         su += a * f[0] * sin(k * zs);
         double F2 = -2 * M_PI * g->r_inner * mo->w_inner * (cos(k * z1) - cos(k * z2)) / k;
         sw += -F2 / (L.rho * mo->norm * mo->omega * mo->omega) * f[1] * sin(k * zs);
     }
-    wt_axisym_static_field(g, WT_AXISYM_RADIAL, z1, z2, 4, r, zs, out);
+    wt__axisym_static_field(g, WT_AXISYM_RADIAL, z1, z2, 4, r, zs, out);
     CHECK_REL(su, out[0], 2e-3, "problem 1: modal sum of the static u (120 radial modes) %.5g = static %.5g", su, out[0]);
-    wt_axisym_static_field(g, WT_AXISYM_AXIAL, z1, z2, 4, r, zs, out);
+    wt__axisym_static_field(g, WT_AXISYM_AXIAL, z1, z2, 4, r, zs, out);
     CHECK_REL(sw, out[1], 2e-3, "problem 2: modal sum of the static w %.5g = static %.5g", sw, out[1]);
-    wt_axisym_modes_free(md);
+    wt__axisym_modes_free(md);
     /* the middle of a long footprint: zero axial force, so generalized plane strain, not Lame */
     wt_axisym_geom gl = *g;
     gl.length = 2.0;
-    CHECK_STATUS(wt_axisym_static_field(&gl, WT_AXISYM_RADIAL, 0.5, 1.5, 2000, g->r_inner, 1.0, out), WT_OK,
+    CHECK_STATUS(wt__axisym_static_field(&gl, WT_AXISYM_RADIAL, 0.5, 1.5, 2000, g->r_inner, 1.0, out), WT_OK,
                  "long cylinder static field");
-    double u_gps = -1.0 / wt_axisym_lame_srr(g, 1.0, 1), u_ps = -1.0 / wt_axisym_lame_srr(g, 1.0, 0);
+    double u_gps = -1.0 / wt__axisym_lame_srr(g, 1.0, 1), u_ps = -1.0 / wt__axisym_lame_srr(g, 1.0, 0);
     CHECK_REL(out[0], u_gps, 1e-4, "long footprint: u(r_p) %.6g = zero-axial-force Lame %.6g (plane strain %.6g)", out[0],
               u_gps, u_ps);
     CHECK(fabs(out[0] - u_ps) > 1e-3 * u_ps && fabs(out[4]) < 1e-3, "long footprint: sigma_zz -> 0 (%.1e), not plane strain",
           out[4]);
     CHECK_REL(out[2], -1.0, 1e-3, "long footprint: sigma_rr(r_p) = -p (%.5f)", out[2]);
-    CHECK_STATUS(wt_axisym_static_field(g, WT_AXISYM_RADIAL, 0.02, 0.01, 10, g->r_inner, 0.0, out), WT_EINVAL,
+    CHECK_STATUS(wt__axisym_static_field(g, WT_AXISYM_RADIAL, 0.02, 0.01, 10, g->r_inner, 0.0, out), WT_EINVAL,
                  "static field: z2 <= z1 rejected");
-    CHECK_STATUS(wt_axisym_static_coef(g, 0.0, WT_AXISYM_RADIAL, out), WT_EINVAL, "static coef: k = 0 rejected");
+    CHECK_STATUS(wt__axisym_static_coef(g, 0.0, WT_AXISYM_RADIAL, out), WT_EINVAL, "static coef: k = 0 rejected");
     /* Lame helper: sigma_rr(r_p) = 2 (la + mu) A (1 - ro^2/rp^2) for u0 = A rp + B / rp */
     double la = L.lambda, mu = L.mu, ri = g->r_inner, ro = g->r_outer;
     double A = ri / (ri * ri + (la + mu) * ro * ro / mu);
-    CHECK_REL(wt_axisym_lame_srr(g, 1.0, 0), 2 * (la + mu) * A * (1 - ro * ro / (ri * ri)), 1e-12, "Lame (C8) sigma_rr");
+    CHECK_REL(wt__axisym_lame_srr(g, 1.0, 0), 2 * (la + mu) * A * (1 - ro * ro / (ri * ri)), 1e-12, "Lame (C8) sigma_rr");
 }
 
 static wt_axisym_spec base_spec(void)
@@ -367,23 +367,23 @@ static void test_transient(void)
     wt_axisym_result *a = NULL, *b = NULL;
     wt_progress pg;
     wt_progress_init(&pg);
-    CHECK_STATUS(wt_axisym_solve(&s, &a, &pg), WT_OK, "pressure transient: %s", pg.err.message);
+    CHECK_STATUS(wt__axisym_solve(&s, &a, &pg), WT_OK, "pressure transient: %s", pg.err.message);
     /* exact Duhamel: a step 7 times smaller gives the same values at the common times, even with
      * breakpoints off the grid */
     static const double ht2[] = {0, 3.3e-6, 17.1e-6, 17.1e-6, 29.9e-6}, hf2[] = {0, 1, 0.7, 0.2, 0};
     s.hist_t = ht2;
     s.hist_f = hf2;
     s.n_history = 5;
-    wt_axisym_result_free(a);
-    CHECK_STATUS(wt_axisym_solve(&s, &a, NULL), WT_OK, "off-grid breakpoints and a jump");
+    wt__axisym_result_free(a);
+    CHECK_STATUS(wt__axisym_solve(&s, &a, NULL), WT_OK, "off-grid breakpoints and a jump");
     s.dt = s.dt / 7;
-    CHECK_STATUS(wt_axisym_solve(&s, &b, NULL), WT_OK, "same with dt / 7");
+    CHECK_STATUS(wt__axisym_solve(&s, &b, NULL), WT_OK, "same with dt / 7");
     double peak, d = max_diff_common(a, b, 7, &peak);
     CHECK(d < 1e-9 * peak, "exact piecewise-linear Duhamel: histories independent of the step (%.1e of %.3g Pa)", d, peak);
     CHECK(a->n_t == 121 && b->n_t == 841 && fabs(a->t[120] - 60e-6) < 1e-15, "time grid");
     CHECK(a->n_modes == 144 && a->freq_hz[0] > 0, "frequency list: %zu", a->n_modes);
-    wt_axisym_result_free(b);
-    wt_axisym_result_free(a);
+    wt__axisym_result_free(b);
+    wt__axisym_result_free(a);
     /* quasi-static limit: a slow ramp reaches the static solution */
     s = base_spec();
     static const double hs[] = {0, 4e-3}, fs[] = {0, 1};
@@ -392,19 +392,19 @@ static void test_transient(void)
     s.n_history = 2;
     s.dt = 20e-6;
     s.duration = 3.9e-3;
-    CHECK_STATUS(wt_axisym_solve(&s, &a, NULL), WT_OK, "slow ramp");
+    CHECK_STATUS(wt__axisym_solve(&s, &a, NULL), WT_OK, "slow ramp");
     double st[6];
-    wt_axisym_static_field(&s.geom, WT_AXISYM_RADIAL, s.z_a, s.z_b, 400, s.st_r[1], s.st_z[1], st);
+    wt__axisym_static_field(&s.geom, WT_AXISYM_RADIAL, s.z_a, s.z_b, 400, s.st_r[1], s.st_z[1], st);
     double f_end = 3.9 / 4.0;
     CHECK_REL(a->u[1 * a->n_t + a->n_t - 1], f_end * 1e5 * st[0], 5e-3, "slow ramp: u -> static solution (%.5g vs %.5g)",
               a->u[1 * a->n_t + a->n_t - 1], f_end * 1e5 * st[0]);
     CHECK_REL(a->srr[1 * a->n_t + a->n_t - 1], f_end * 1e5 * st[2], 5e-3, "slow ramp: sigma_rr -> static solution");
     CHECK(a->map_peak_p == NULL && a->volume_above == 0, "no map unless asked");
-    wt_axisym_result_free(a);
+    wt__axisym_result_free(a);
     /* problem 2 (shear) at the footprint centre: w odd about the centre vanishes, u does not */
     s = base_spec();
     s.problem = WT_AXISYM_AXIAL;
-    CHECK_STATUS(wt_axisym_solve(&s, &a, NULL), WT_OK, "shear transient");
+    CHECK_STATUS(wt__axisym_solve(&s, &a, NULL), WT_OK, "shear transient");
     double wmax = 0, tmax = 0;
     for (size_t i = 0; i < a->n_t; i++) {
         wmax = fmax(wmax, fabs(a->w[a->n_t + i]));
@@ -412,7 +412,7 @@ static void test_transient(void)
     }
     CHECK(wmax > 0 && tmax > 0 && a->w[a->n_t + 40] > 0, "shear load moves the tissue toward +z (w = %.3g m)",
           a->w[a->n_t + 40]);
-    wt_axisym_result_free(a);
+    wt__axisym_result_free(a);
 }
 
 static void test_influence(void)
@@ -444,7 +444,7 @@ static void test_influence(void)
             wt_progress pg;
             wt_progress_init(&pg);
             const char *what = cc ? "ring centres" : "ring averages";
-            CHECK_STATUS(wt_axisym_solve(&s, &a, &pg), WT_OK, "problem %d velocity drive on %s: %s", pb, what,
+            CHECK_STATUS(wt__axisym_solve(&s, &a, &pg), WT_OK, "problem %d velocity drive on %s: %s", pb, what,
                          pg.err.message);
             double worst = 0, wst = 0, umax = 0;
             for (size_t k = 0; k < 8; k++)
@@ -465,7 +465,7 @@ static void test_influence(void)
             else
                 CHECK(wst > 1e-3 * umax && wst < 0.1 * umax, "problem %d, ring averages: the centre values differ "
                       "from them by the ring discretisation (%.1e)", pb, wst / umax);
-            wt_axisym_result_free(a);
+            wt__axisym_result_free(a);
         }
     /* the centre collocation is non-collocated: with modes finer than the rings it diverges */
     wt_axisym_spec s = base_spec();
@@ -485,15 +485,15 @@ static void test_influence(void)
     wt_axisym_result *a = NULL;
     wt_progress pg;
     wt_progress_init(&pg);
-    CHECK(wt_axisym_solve(&s, &a, &pg) == WT_ENOCONV && strcmp(pg.err.path, "/waves/rings") == 0,
+    CHECK(wt__axisym_solve(&s, &a, &pg) == WT_ENOCONV && strcmp(pg.err.path, "/waves/rings") == 0,
           "centre collocation, 8 rings, 40 x 80 modes: divergence detected (%s)", pg.err.message);
     s.centre_collocation = 0;
     wt_progress_init(&pg);
-    CHECK_STATUS(wt_axisym_solve(&s, &a, &pg), WT_OK, "ring averages, same rings and modes: stable");
+    CHECK_STATUS(wt__axisym_solve(&s, &a, &pg), WT_OK, "ring averages, same rings and modes: stable");
     double pmax = 0;
     for (size_t i = 0; a && i < a->n_rings * a->n_t; i++) pmax = fmax(pmax, fabs(a->ring_load[i]));
     CHECK(pmax > 1e6 && pmax < 1e8, "ring averages: tractions bounded (%.3g Pa)", pmax);
-    wt_axisym_result_free(a);
+    wt__axisym_result_free(a);
 }
 
 static void test_moving_and_track(void)
@@ -510,7 +510,7 @@ static void test_moving_and_track(void)
     s.v_p = 300.0;
     s.dt = 0.25e-6;
     wt_axisym_result *a = NULL;
-    CHECK_STATUS(wt_axisym_solve(&s, &a, NULL), WT_OK, "moving excitation (Eq. 11)");
+    CHECK_STATUS(wt__axisym_solve(&s, &a, NULL), WT_OK, "moving excitation (Eq. 11)");
     int ok_free = 1, ok_drive = 1;
     for (size_t k = 0; k < 8; k++) {
         double zc = 0.5 * (a->ring_z1[k] + a->ring_z2[k]), t0 = zc / s.v_p;
@@ -521,7 +521,7 @@ static void test_moving_and_track(void)
     }
     CHECK(ok_free, "moving excitation: a ring is traction free before the load reaches it (t < z_c / V_p)");
     CHECK(ok_drive, "moving excitation: then its centre follows u_p(t - z_c / V_p)");
-    wt_axisym_result_free(a);
+    wt__axisym_result_free(a);
     /* trajectory coupling: a sphere of radius R at constant speed, its front hemisphere in contact */
     double R = s.geom.r_inner, V = 100.0;
     double tt[2] = {0, 200e-6}, dd[2] = {0, 200e-6 * V};
@@ -539,7 +539,7 @@ static void test_moving_and_track(void)
     s.duration = 200e-6;
     s.map_nr = 8;
     s.map_nz = 16;
-    CHECK_STATUS(wt_axisym_solve(&s, &a, NULL), WT_OK, "trajectory-coupled solve");
+    CHECK_STATUS(wt__axisym_solve(&s, &a, NULL), WT_OK, "trajectory-coupled solve");
     double zend = 1.0 * IN + V * 200e-6;
     CHECK(fabs(a->ring_z1[0] - 1.0 * IN) < 1e-12 && fabs(a->ring_z2[15] - fmin(zend, s.geom.length)) < 1e-12,
           "rings cover the tract from the entry to the final depth");
@@ -590,7 +590,7 @@ static void test_moving_and_track(void)
     CHECK(a->volume_above > 0 && a->volume_above <= a->volume_total && a->peak_p_vs_r[0] > a->peak_p_vs_r[7],
           "peak-pressure map: %.3g m3 above 14 bar, peak falls with r (%.3g -> %.3g Pa)", a->volume_above,
           a->peak_p_vs_r[0], a->peak_p_vs_r[7]);
-    wt_axisym_result_free(a);
+    wt__axisym_result_free(a);
 }
 
 /* Prony's method: the p exponents s_j (1/s, complex) of x[n] = sum c_j exp(s_j n dt) from the
@@ -643,7 +643,7 @@ static void test_viscoelastic(void)
             s.n_rings = 4;
         }
         wt_axisym_result *el = NULL;
-        CHECK_STATUS(wt_axisym_solve(&s, &el, NULL), WT_OK, "elastic reference (%s)", drive ? "velocity" : "pressure");
+        CHECK_STATUS(wt__axisym_solve(&s, &el, NULL), WT_OK, "elastic reference (%s)", drive ? "velocity" : "pressure");
         for (int meth = 0; meth < 3; meth++) {
             wt_axisym_spec v = s;
             v.viscoelastic = 1;
@@ -653,7 +653,7 @@ static void test_viscoelastic(void)
             wt_axisym_result *ve = NULL;
             wt_progress pg;
             wt_progress_init(&pg);
-            CHECK_STATUS(wt_axisym_solve(&v, &ve, &pg), WT_OK, "tau_sigma = tau_epsilon (1 + 1e-7), %s: %s", mname[meth],
+            CHECK_STATUS(wt__axisym_solve(&v, &ve, &pg), WT_OK, "tau_sigma = tau_epsilon (1 + 1e-7), %s: %s", mname[meth],
                          pg.err.message);
             if (!ve || !el) continue;
             double du = 0, ds = 0, pu = 0, ps = 0;
@@ -666,13 +666,13 @@ static void test_viscoelastic(void)
             CHECK(du < 2e-6 * pu && ds < 2e-6 * ps, /* 20 x the perturbation */
                   "%s, %s: the near-elastic solid reproduces the elastic histories (u %.1e, stress %.1e of the peak)",
                   drive ? "prescribed velocity" : "pressure", mname[meth], du / pu, ds / ps);
-            wt_axisym_result_free(ve);
+            wt__axisym_result_free(ve);
         }
-        wt_axisym_result_free(el);
+        wt__axisym_result_free(el);
     }
 
     /* 2. one mode (m = 1, j = 1) after a pressure pulse: its decay and frequency, measured on the
-     * stress history by Prony's method, are those of wt_sls_omega; the exact method adds the
+     * stress history by Prony's method, are those of wt__sls_omega; the exact method adds the
      * relaxation root s3 = -1/tau_e + 2 omega_I */
     wt_axisym_spec s = base_spec();
     s.n_axial = 1;
@@ -680,12 +680,12 @@ static void test_viscoelastic(void)
     s.dt = 4e-6;
     s.duration = 1.2e-3;
     wt_axisym_result *el = NULL;
-    CHECK_STATUS(wt_axisym_solve(&s, &el, NULL), WT_OK, "single elastic mode");
+    CHECK_STATUS(wt__axisym_solve(&s, &el, NULL), WT_OK, "single elastic mode");
     double om0 = el ? 2 * M_PI * el->freq_hz[0] : 1;
-    wt_axisym_result_free(el);
+    wt__axisym_result_free(el);
     const double te = 30e-6, ts = 60e-6;
     double wr, wi;
-    CHECK_STATUS(wt_sls_omega(om0, ts, te, 0, &wr, &wi), WT_OK, "complex root of the mode");
+    CHECK_STATUS(wt__sls_omega(om0, ts, te, 0, &wr, &wi), WT_OK, "complex root of the mode");
     for (int meth = 0; meth < 2; meth++) {
         wt_axisym_spec v = s;
         v.viscoelastic = 1;
@@ -693,7 +693,7 @@ static void test_viscoelastic(void)
         v.tau_epsilon = te;
         v.sls_method = meth ? WT_SLS_DAMPED : WT_SLS_EXACT;
         wt_axisym_result *a = NULL;
-        CHECK_STATUS(wt_axisym_solve(&v, &a, NULL), WT_OK, "single viscoelastic mode, %s", mname[meth]);
+        CHECK_STATUS(wt__axisym_solve(&v, &a, NULL), WT_OK, "single viscoelastic mode, %s", mname[meth]);
         if (!a) continue;
         CHECK_REL(2 * M_PI * a->freq_hz[0], wr, 1e-12, "%s: reported frequency omega_R / 2 pi = %.2f Hz", mname[meth],
                   a->freq_hz[0]);
@@ -718,7 +718,7 @@ static void test_viscoelastic(void)
         if (!meth)
             CHECK_REL(real_root, -1 / te + 2 * wi, 1e-9, "exact: the relaxation root %.6g 1/s of the third-order modal equation",
                       real_root);
-        wt_axisym_result_free(a);
+        wt__axisym_result_free(a);
     }
 
     /* 3. a slow ramp creeps to the relaxed static solution (beta(0) = 1) */
@@ -733,14 +733,14 @@ static void test_viscoelastic(void)
     s.tau_sigma = 10e-6;
     s.tau_epsilon = 5e-6;
     wt_axisym_result *a = NULL;
-    CHECK_STATUS(wt_axisym_solve(&s, &a, NULL), WT_OK, "viscoelastic slow ramp");
+    CHECK_STATUS(wt__axisym_solve(&s, &a, NULL), WT_OK, "viscoelastic slow ramp");
     double st[6];
-    wt_axisym_static_field(&s.geom, WT_AXISYM_RADIAL, s.z_a, s.z_b, 400, s.st_r[1], s.st_z[1], st);
+    wt__axisym_static_field(&s.geom, WT_AXISYM_RADIAL, s.z_a, s.z_b, 400, s.st_r[1], s.st_z[1], st);
     if (a) {
         CHECK_REL(a->u[a->n_t + a->n_t - 1], 3.9 / 4.0 * 1e5 * st[0], 5e-3, "viscoelastic slow ramp: u -> relaxed static");
         CHECK_REL(a->srr[a->n_t + a->n_t - 1], 3.9 / 4.0 * 1e5 * st[2], 5e-3, "viscoelastic slow ramp: sigma_rr -> static");
     }
-    wt_axisym_result_free(a);
+    wt__axisym_result_free(a);
 }
 
 static void test_errors(void)
@@ -754,7 +754,7 @@ static void test_errors(void)
         stmt;                                                                                       \
         wt_progress_init(&pg);                                                                      \
         a = (wt_axisym_result *)1;                                                                  \
-        wt_status got = wt_axisym_solve(&s, &a, &pg);                                               \
+        wt_status got = wt__axisym_solve(&s, &a, &pg);                                               \
         CHECK(got == (want_) && a == NULL && strcmp(pg.err.path, path_) == 0, "%s: %s (%s) at %s", msg_, \
               wt_status_code(got), pg.err.message, pg.err.path);                                    \
     } while (0)
@@ -803,11 +803,11 @@ static void test_errors(void)
     s = base_spec();
     wt_progress_init(&pg);
     pg.cancel = &cancel;
-    CHECK_STATUS(wt_axisym_solve(&s, &a, &pg), WT_ECANCELED, "cancel flag honoured by the solve");
-    wt_axisym_result_free(NULL);
+    CHECK_STATUS(wt__axisym_solve(&s, &a, &pg), WT_ECANCELED, "cancel flag honoured by the solve");
+    wt__axisym_result_free(NULL);
     double r3[3] = {1, 2, 4}, p3[3] = {8, 8 * pow(2, -0.75), 8 * pow(4, -0.75)};
-    CHECK_REL(wt_axisym_falloff_exponent(3, r3, p3), -0.75, 1e-12, "fall-off exponent of r^-3/4 data");
-    CHECK(isnan(wt_axisym_falloff_exponent(1, r3, p3)), "fall-off of one point is NaN");
+    CHECK_REL(wt__axisym_falloff_exponent(3, r3, p3), -0.75, 1e-12, "fall-off exponent of r^-3/4 data");
+    CHECK(isnan(wt__axisym_falloff_exponent(1, r3, p3)), "fall-off of one point is NaN");
 }
 
 /* The dispatcher: a waves-only case through wt_run. */
@@ -872,7 +872,7 @@ static void test_dispatch(void)
             double complex om = 2 * M_PI * f / sqrt(1 - z * z) * (sqrt(1 - z * z) + I * z);
             double complex beta = (1 + I * om * 20e-6) / (1 + I * om * 10e-6);
             double om0 = sqrt(creal(om * om / beta));
-            zok = wt_sls_omega(om0, 20e-6, 10e-6, 0, &wr_, &wi_) == WT_OK && fabs(wr_ - creal(om)) < 1e-9 * wr_ &&
+            zok = wt__sls_omega(om0, 20e-6, 10e-6, 0, &wr_, &wi_) == WT_OK && fabs(wr_ - creal(om)) < 1e-9 * wr_ &&
                   fabs(wi_ - cimag(om)) < 1e-9 * wr_ && fabs(cimag(om * om / beta)) < 1e-9 * creal(om * om / beta);
         }
         CHECK(zok, "72 damped frequencies and damping ratios, each the complex root of omega^2 = omega_o^2 beta(omega)");
@@ -951,7 +951,7 @@ static void test_trajectory_case(void)
      * point by a synthetic trajectory: a flat-faced cylinder, a cut cylinder (wedge, tip first: its
      * closed-form section), and a mesh of that cut cylinder's surface (sections of the mesh) */
     wt_traj trj;
-    wt_traj_init(&trj);
+    wt__traj_init(&trj);
     trj.start = wt_v3(0, 0, 0);
     trj.direction = wt_v3(1, 0, 0);
     for (int i = 0; i < 40; i++) {
@@ -959,7 +959,7 @@ static void test_trajectory_case(void)
         memset(&smp, 0, sizeof smp);
         smp.t = i * 1e-6;
         smp.x = wt_v3(300.0 * smp.t, 0, 0);
-        wt_traj_push(&trj, &smp);
+        wt__traj_push(&trj, &smp);
     }
     double umax[3] = {0}, plen[3] = {0}, *u0[3] = {NULL};
     size_t nu = 0;
@@ -976,30 +976,30 @@ static void test_trajectory_case(void)
         wt_body *body = NULL;
         if (shape == 2) { /* the cut cylinder's own surface, 512 segments, as a mesh body */
             wt_body *cut = NULL;
-            wt_body_create(&bs, &cut, NULL);
-            CHECK_STATUS(wt_body_tessellate(cut, 512, &tess), WT_OK, "tessellated cut cylinder");
-            wt_body_free(cut);
+            wt__body_create(&bs, &cut, NULL);
+            CHECK_STATUS(wt__body_tessellate(cut, 512, &tess), WT_OK, "tessellated cut cylinder");
+            wt__body_free(cut);
             bs.shape = WT_SHAPE_MESH;
             bs.mesh = tess;
         }
-        CHECK_STATUS(wt_body_create(&bs, &body, NULL), WT_OK, "%s body", wt_shape_names[bs.shape]);
+        CHECK_STATUS(wt__body_create(&bs, &body, NULL), WT_OK, "%s body", wt__shape_names[bs.shape]);
         wt_case *cc = NULL;
         wt_case_from_json(doc, &cc, &e);
         wt_waves_out *wo = NULL;
         wt_progress_init(&pg);
-        wt_status st = wt_waves_run_trajectory(cc->waves, &trj, body, &pg, &wo);
+        wt_status st = wt__waves_run_trajectory(cc->waves, &trj, body, &pg, &wo);
         const wt_waves_drive *ti = wo ? wo->drive : NULL;
-        CHECK(st == WT_OK && ti && strcmp(ti->body, wt_shape_names[bs.shape]) == 0 &&
+        CHECK(st == WT_OK && ti && strcmp(ti->body, wt__shape_names[bs.shape]) == 0 &&
                   strcmp(ti->wall_motion, "displaced_volume") == 0,
-              "a %s drives the wall: %s", wt_shape_names[bs.shape], pg.err.message);
+              "a %s drives the wall: %s", wt__shape_names[bs.shape], pg.err.message);
         umax[shape] = ti ? ti->max_wall_displacement : NAN;
         plen[shape] = ti ? ti->profile_length : NAN;
         nu = wo && wo->n_stations ? wo->n_t : 0;
         u0[shape] = calloc(nu ? nu : 1, sizeof(double));
         for (size_t i = 0; i < nu; i++) u0[shape][i] = wo->stations[0].u[i];
-        wt_waves_out_free(wo);
+        wt__waves_out_free(wo);
         wt_case_free(cc);
-        wt_body_free(body);
+        wt__body_free(body);
     }
     double rp = 0.125 * IN, a = 0.125 * IN;
     {   /* the flat face with the seed's wall motion: the bore moves out to the body's radius */
@@ -1011,23 +1011,23 @@ static void test_trajectory_case(void)
         bs.mass = NAN;
         bs.density = 8000;
         wt_body *body = NULL;
-        wt_body_create(&bs, &body, NULL);
+        wt__body_create(&bs, &body, NULL);
         json_t *dn = json_deep_copy(doc);
         json_object_set_new(json_object_get(dn, "waves"), "wall_motion", json_string("nose_radius"));
         wt_case *cc = NULL;
         wt_case_from_json(dn, &cc, &e);
         wt_waves_out *wo = NULL;
         wt_progress_init(&pg);
-        wt_status st = cc && body ? wt_waves_run_trajectory(cc->waves, &trj, body, &pg, &wo) : WT_EINVAL;
+        wt_status st = cc && body ? wt__waves_run_trajectory(cc->waves, &trj, body, &pg, &wo) : WT_EINVAL;
         const wt_waves_drive *ti = wo ? wo->drive : NULL;
         CHECK(st == WT_OK && ti && strcmp(ti->wall_motion, "nose_radius") == 0, "wall_motion nose_radius runs: %s",
               pg.err.message);
         CHECK_REL(ti ? ti->max_wall_displacement : NAN, a, 1e-12,
                   "nose_radius: the wall moves out by the body's radius a = sqrt(A / pi)");
-        wt_waves_out_free(wo);
+        wt__waves_out_free(wo);
         wt_case_free(cc);
         json_decref(dn);
-        wt_body_free(body);
+        wt__body_free(body);
     }
     CHECK_REL(umax[0], a * a / (2 * rp), 1e-12, "flat face: the wall takes the body's whole section at once, a^2 / (2 r_p)");
     CHECK_REL(umax[1], a * a / (2 * rp), 1e-12, "cut cylinder: the full section behind the cut, a^2 / (2 r_p)");
@@ -1043,7 +1043,7 @@ static void test_trajectory_case(void)
           du / upk);
     for (int i = 0; i < 3; i++) free(u0[i]);
     wt_mesh_free(tess);
-    wt_traj_clear(&trj);
+    wt__traj_clear(&trj);
     struct { const char *key, *value, *path; int delete_projectile; } bad[] = {
         {"load", "{\"kind\": \"pressure\", \"amplitude\": 1, \"history\": [[0, 1]]}", "/waves/load", 0},
         {"footprint", "[0.01, 0.02]", "/waves/footprint", 0},

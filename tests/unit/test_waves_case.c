@@ -77,9 +77,9 @@ static wt_status parse_doc(json_t *doc, wt_waves_spec **out, wt_error *err, json
 {
     wt_parser p;
     wt_error_clear(err);
-    wt_parser_init(&p, err);
-    wt_parser_push(&p, "waves");
-    return wt_waves_spec_parse(&p, doc, res, out);
+    wt__parser_init(&p, err);
+    wt__parser_push(&p, "waves");
+    return wt__waves_spec_parse(&p, doc, res, out);
 }
 
 /* Applies up to three mutations to the base case and expects status st at path. */
@@ -95,7 +95,7 @@ static void expect(const char *what, wt_status st, const char *path, const char 
     wt_status got = parse_doc(d, &s, &err, NULL);
     CHECK(got == st && strcmp(err.path, path) == 0 && s == NULL && (st == WT_OK || err.message[0]),
           "%s: %s at %s (got %s at '%s': %s)", what, wt_status_code(st), path, wt_status_code(got), err.path, err.message);
-    wt_waves_spec_free(got == WT_OK ? s : NULL);
+    wt__waves_spec_free(got == WT_OK ? s : NULL);
     json_decref(d);
 }
 #define E1(what, st, path, p1, v1) expect(what, st, path, p1, v1, NULL, NULL, NULL, NULL)
@@ -154,10 +154,10 @@ static void test_resolved(void)
         CHECK_REL(s2->load.history.t[1], s->load.history.t[1], 0, "reparsed history identical");
         CHECK(s2->modes[1] == 0 && s2->samples == s->samples, "reparsed modes and samples identical");
     }
-    wt_waves_spec_free(s2);
-    CHECK_REL(wt_waves_cd(&s->material), 6.74e4 * 0.0254, 2e-3, "Table I c_d = 6.74e4 in/s");
-    CHECK_REL(wt_waves_cs(&s->material), 1.322e4 * 0.0254, 2e-3, "Table I c_s = 1.322e4 in/s");
-    wt_waves_spec_free(s);
+    wt__waves_spec_free(s2);
+    CHECK_REL(wt__waves_cd(&s->material), 6.74e4 * 0.0254, 2e-3, "Table I c_d = 6.74e4 in/s");
+    CHECK_REL(wt__waves_cs(&s->material), 1.322e4 * 0.0254, 2e-3, "Table I c_s = 1.322e4 in/s");
+    wt__waves_spec_free(s);
     json_decref(res);
     json_decref(d);
 }
@@ -188,7 +188,7 @@ static void test_variants(void)
         CHECK_REL(s->stations[0].theta, M_PI / 4, 1e-14, "theta 45 deg in rad");
         CHECK(s->load.history.n == 4 && s->load.history.t[1] == s->load.history.t[2], "jump kept as equal times");
     }
-    wt_waves_spec_free(s);
+    wt__waves_spec_free(s);
     json_decref(d);
 
     d = base();
@@ -202,14 +202,14 @@ static void test_variants(void)
         CHECK_REL(s->segments[1].mat.poisson, 0.45, 0, "segment poisson given");
         CHECK_REL(s->segments[0].mat.E, 3.3e8, 0, "segment E");
     }
-    wt_waves_spec_free(s);
+    wt__waves_spec_free(s);
     json_decref(d);
 
     d = base();
     mut(d, "inhomogeneity", "{\"circumferential\": {\"E_cos\": [[2, 0.5], [4, -0.1]]}}");
     s = parse_ok("circumferential", d);
     if (s) CHECK(s->inhomogeneity == WT_INHOM_CIRCUMFERENTIAL && s->n_cos == 2 && s->cos_terms[1].n == 4, "cos terms");
-    wt_waves_spec_free(s);
+    wt__waves_spec_free(s);
     json_decref(d);
 
     d = base();
@@ -226,9 +226,9 @@ static void test_variants(void)
         CHECK_REL(s->load.amplitude, 330 * 0.3048, 1e-14, "velocity amplitude ft/s");
         CHECK(s->modes[0] == 40 && s->modes[1] == 20, "modes [axial, radial]");
         CHECK_REL(s->stations[1].z, 0.0508, 1e-14, "station z");
-        CHECK(wt_waves_model_for(s) == wt_waves_axisym_run, "axisymmetric dispatches to waves_axisym.c");
+        CHECK(wt__waves_model_for(s) == wt__waves_axisym_run, "axisymmetric dispatches to waves_axisym.c");
     }
-    wt_waves_spec_free(s);
+    wt__waves_spec_free(s);
     json_decref(d);
 
     d = base();
@@ -239,26 +239,26 @@ static void test_variants(void)
     mut(d, "stations/0/r", "0");
     mut(d, "stations/0/z", "\"12.7 mm\"");
     s = parse_ok("acoustic disk with a station on the axis", d);
-    if (s) CHECK(s->stations[0].r == 0 && wt_waves_model_for(s) == wt_waves_acoustic_run, "acoustic dispatch, r = 0 allowed");
-    wt_waves_spec_free(s);
+    if (s) CHECK(s->stations[0].r == 0 && wt__waves_model_for(s) == wt__waves_acoustic_run, "acoustic dispatch, r = 0 allowed");
+    wt__waves_spec_free(s);
     json_decref(d);
 
     d = base();
     s = parse_ok("plain", d);
     if (s) {
-        CHECK(wt_waves_model_for(s) == wt_waves_plane_run, "plane strain dispatches to waves_plane.c");
+        CHECK(wt__waves_model_for(s) == wt__waves_plane_run, "plane strain dispatches to waves_plane.c");
         s->inhomogeneity = WT_INHOM_CIRCUMFERENTIAL;
-        CHECK(wt_waves_model_for(s) == wt_waves_circ_run, "circumferential dispatches to waves_circ.c");
+        CHECK(wt__waves_model_for(s) == wt__waves_circ_run, "circumferential dispatches to waves_circ.c");
         s->model = WT_WAVES_PURE_SHEAR;
-        CHECK(wt_waves_model_for(s) == NULL, "no model for circumferential pure shear");
+        CHECK(wt__waves_model_for(s) == NULL, "no model for circumferential pure shear");
         wt_waves_out *res = (wt_waves_out *)1;
         wt_progress pg;
         wt_progress_init(&pg);
-        wt_status st = wt_waves_run(s, &pg, &res);
+        wt_status st = wt__waves_run(s, &pg, &res);
         CHECK(st == WT_EUNSUPPORTED && res == NULL && pg.err.status == WT_EUNSUPPORTED && pg.err.path[0],
-              "wt_waves_run: unsupported combination reported with a path");
+              "wt__waves_run: unsupported combination reported with a path");
     }
-    wt_waves_spec_free(s);
+    wt__waves_spec_free(s);
     json_decref(d);
 }
 
@@ -476,9 +476,9 @@ static void test_out(void)
     if (!s) return;
     s->samples = 5;
     wt_waves_out *o = NULL;
-    CHECK_STATUS(wt_waves_out_create(s, &o), WT_OK, "out create");
+    CHECK_STATUS(wt__waves_out_create(s, &o), WT_OK, "out create");
     if (!o) {
-        wt_waves_spec_free(s);
+        wt__waves_spec_free(s);
         return;
     }
     CHECK(o->n_t == 5 && o->n_stations == 3, "out sizes");
@@ -486,33 +486,33 @@ static void test_out(void)
     CHECK_REL(o->t[1], 15e-6, 1e-15, "uniform time grid");
     CHECK(o->stations[1].u[3] == 0 && o->stations[2].tau_rz[4] == 0, "histories zero-filled");
     double *v = NULL;
-    CHECK_STATUS(wt_waves_out_add_series(o, 0, "u_dot_mps", &v), WT_OK, "add series");
+    CHECK_STATUS(wt__waves_out_add_series(o, 0, "u_dot_mps", &v), WT_OK, "add series");
     CHECK(v && v[2] == 0, "new series zeroed");
     if (v) v[2] = 3.5;
-    CHECK_STATUS(wt_waves_out_add_series(o, 3, "x_m", NULL), WT_EINVAL, "add series: bad station index");
-    CHECK_STATUS(wt_waves_out_add_series(o, 0, "u_m", NULL), WT_EINVAL, "add series: standard key refused");
-    CHECK_STATUS(wt_waves_out_add_series(o, 0, "u_dot_mps", NULL), WT_EINVAL, "add series: duplicate refused");
-    CHECK_STATUS(wt_waves_out_add_series(o, 0, "a_very_long_series_name_over_32_bytes", NULL), WT_EINVAL,
+    CHECK_STATUS(wt__waves_out_add_series(o, 3, "x_m", NULL), WT_EINVAL, "add series: bad station index");
+    CHECK_STATUS(wt__waves_out_add_series(o, 0, "u_m", NULL), WT_EINVAL, "add series: standard key refused");
+    CHECK_STATUS(wt__waves_out_add_series(o, 0, "u_dot_mps", NULL), WT_EINVAL, "add series: duplicate refused");
+    CHECK_STATUS(wt__waves_out_add_series(o, 0, "a_very_long_series_name_over_32_bytes", NULL), WT_EINVAL,
                  "add series: key too long");
-    CHECK_STATUS(wt_waves_out_add_series(o, 0, "", NULL), WT_EINVAL, "add series: empty key");
+    CHECK_STATUS(wt__waves_out_add_series(o, 0, "", NULL), WT_EINVAL, "add series: empty key");
     wt_status st = WT_OK;
     for (int k = 1; k < WT_WAVES_MAX_EXTRA && st == WT_OK; k++) {
         char key[16];
         snprintf(key, sizeof key, "s%d_pa", k);
-        st = wt_waves_out_add_series(o, 1, key, NULL);
+        st = wt__waves_out_add_series(o, 1, key, NULL);
     }
     CHECK_STATUS(st, WT_OK, "add series up to the limit");
-    CHECK_STATUS(wt_waves_out_add_series(o, 1, "s8_pa", NULL), WT_OK, "eighth series on station 1");
-    CHECK_STATUS(wt_waves_out_add_series(o, 1, "s9_pa", NULL), WT_ETOOBIG, "add series past the limit");
+    CHECK_STATUS(wt__waves_out_add_series(o, 1, "s8_pa", NULL), WT_OK, "eighth series on station 1");
+    CHECK_STATUS(wt__waves_out_add_series(o, 1, "s9_pa", NULL), WT_ETOOBIG, "add series past the limit");
     double hz[] = {6100.0, 18000.0};
-    CHECK_STATUS(wt_waves_out_set_frequencies(o, hz, 2), WT_OK, "set frequencies");
+    CHECK_STATUS(wt__waves_out_set_frequencies(o, hz, 2), WT_OK, "set frequencies");
     o->stations[2].sigma_tt[1] = NAN;
     o->stations[2].sigma_rr[4] = -0.75;
-    wt_waves_modes_init(&o->modes);
+    wt__waves_modes_init(&o->modes);
     o->modes.radial = 42;
     o->modes.converged = 1;
     o->modes.change_reported = 1; /* change NaN: written null */
-    json_t *sec = wt_waves_out_json(o, s);
+    json_t *sec = wt__waves_out_json(o, s);
     CHECK(sec != NULL, "section built");
     if (sec) {
         CHECK(!strcmp(json_string_value(json_object_get(sec, "model")), "plane_strain"), "section model");
@@ -539,10 +539,10 @@ static void test_out(void)
               "members the model did not set are left out");
     }
     json_decref(sec);
-    wt_waves_out_free(o);
-    wt_waves_out_free(NULL);
-    wt_waves_spec_free(s);
-    wt_waves_spec_free(NULL);
+    wt__waves_out_free(o);
+    wt__waves_out_free(NULL);
+    wt__waves_spec_free(s);
+    wt__waves_spec_free(NULL);
 }
 
 /* Through the public case API: a waves-only case, its resolved form, an error inside it. */

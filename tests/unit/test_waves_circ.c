@@ -32,7 +32,7 @@ static double hist_slope(const wt_waves_history *h, double t)
 static double integrand(double tau, void *p)
 {
     dq *q = p;
-    return gfun(q->w, q->zeta, q->t - tau) * (2 * q->zeta * q->w * hist_slope(q->h, tau) + q->w * q->w * wt_waves_history_eval(q->h, tau));
+    return gfun(q->w, q->zeta, q->t - tau) * (2 * q->zeta * q->w * hist_slope(q->h, tau) + q->w * q->w * wt__waves_history_eval(q->h, tau));
 }
 static double duhamel_quad(const wt_waves_history *h, double w, double zeta, double t)
 {
@@ -46,15 +46,15 @@ static double duhamel_quad(const wt_waves_history *h, double w, double zeta, dou
     pts[np++] = t;
     gsl_integration_qagp(&F, pts, np, 1e-16, 1e-11, 2000, ws, &res, &err);
     gsl_integration_workspace_free(ws);
-    return wt_waves_history_eval(h, t) - res;
+    return wt__waves_history_eval(h, t) - res;
 }
 
 /* The modal coordinate circ.c uses: the response to f'' of y'' + 2 zeta w y' + w^2 y, i.e. the
- * second derivative of the response to f (wt_osc_response), at one time. */
+ * second derivative of the response to f (wt__osc_response), at one time. */
 static double modal(const wt_waves_history *h, double w, double zeta, double t)
 {
     double ydd;
-    if (wt_osc_response(h, w, zeta, &t, 1, NULL, NULL, &ydd, NULL) != WT_OK) return NAN;
+    if (wt__osc_response(h, w, zeta, &t, 1, NULL, NULL, &ydd, NULL) != WT_OK) return NAN;
     return ydd;
 }
 
@@ -118,8 +118,8 @@ int main(void)
     double tj[3] = {0, 0, 2e-6}, fj[3] = {0, 0.7, 0.7};
     wt_waves_history hj = {3, tj, fj};
     CHECK_ABS(modal(&hj, w, 0.0, 1e-6), 0.7 * cos(w * 1e-6), 1e-12, "a jump at t0 responds as cos(omega t)");
-    CHECK_ABS(wt_waves_history_eval(&h, 0.5e-6), 0.5, 1e-12, "history interpolates linearly");
-    CHECK_ABS(wt_waves_history_eval(&h, 11e-6), 0.0, 0, "history is zero after its last point");
+    CHECK_ABS(wt__waves_history_eval(&h, 0.5e-6), 0.5, 1e-12, "history interpolates linearly");
+    CHECK_ABS(wt__waves_history_eval(&h, 11e-6), 0.0, 0, "history is zero after its last point");
 
     /* 2. homogeneous asymmetric modes vs 1-D finite elements (appendix M material) */
     double E = 3.1e8, nu = 0.48, rho = 930, rp = 0.00635, ro = 0.0762;
@@ -127,7 +127,7 @@ int main(void)
     int ns[3] = {0, 2, 5};
     for (int k = 0; k < 3; k++) {
         double wa[12], wf[12];
-        CHECK_STATUS(wt_circ_homog_freqs(ns[k], rp, ro, cs, lam / mu, 12, wa), WT_OK, "modes of order %d found", ns[k]);
+        CHECK_STATUS(wt__circ_homog_freqs(ns[k], rp, ro, cs, lam / mu, 12, wa), WT_OK, "modes of order %d found", ns[k]);
         fe1d_freqs(ns[k], rp, ro, lam / mu, 160, 12, wf);
         double worst = 0;
         for (int i = 0; i < 12; i++) worst = fmax(worst, fabs(wa[i] / cs - wf[i]) / wf[i]);
@@ -135,32 +135,32 @@ int main(void)
     }
     {
         double w0[1];
-        wt_circ_homog_freqs(0, rp, ro, cs, lam / mu, 1, w0);
+        wt__circ_homog_freqs(0, rp, ro, cs, lam / mu, 1, w0);
         CHECK_REL(w0[0] / (2 * M_PI), 6.1e3, 0.01, "axisymmetric fundamental %.0f Hz = 6.1 kHz (appendix M)", w0[0] / (2 * M_PI));
     }
 
     /* 3. homogeneous cylinder: Lame statics, uncoupled spectrum */
     wt_circ_spec s;
-    wt_circ_spec_default(&s);
+    wt__circ_spec_default(&s);
     s.n_radial = 20;
     wt_circ *c = NULL;
     wt_error err = {0};
-    CHECK_STATUS(wt_circ_create(&s, &c, NULL, &err), WT_OK, "homogeneous model builds");
+    CHECK_STATUS(wt__circ_create(&s, &c, NULL, &err), WT_OK, "homogeneous model builds");
     double o[WT_CIRC_NF], d = ro * ro - rp * rp;
-    wt_circ_static(c, rp, 0.7, o);
+    wt__circ_static(c, rp, 0.7, o);
     double u_lame = rp * rp / d * (rp / (2 * (lam + mu)) + ro * ro / (2 * mu * rp));
     CHECK_REL(o[0], u_lame, 1e-9, "static bore displacement = Lame %.5e m", u_lame);
     CHECK_REL(o[6], (ro * ro + rp * rp) / d, 1e-8, "static bore hoop stress = Lame (r_o^2 + r_p^2)/(r_o^2 - r_p^2)");
     CHECK_ABS(o[2], -1.0, 1e-8, "static sigma_rr = -p0 at the bore");
     int nc, nh;
-    const double *fc = wt_circ_coupled_freqs(c, &nc), *fh = wt_circ_mode_freqs(c, 0, &nh);
+    const double *fc = wt__circ_coupled_freqs(c, &nc), *fh = wt__circ_mode_freqs(c, 0, &nh);
     CHECK(nc == 20 && nh == 20, "homogeneous: 20 coupled modes");
     CHECK_REL(fc[5], fh[5], 1e-9, "homogeneous: coupled = uncoupled frequencies (K = omega^2 M)");
     /* transient: long after the pulse the static part is gone and the bore rings freely; the
      * response at 5 us during the plateau is below the static value */
     double t5[2] = {5e-6, 30e-6}, *oh[WT_CIRC_NF], buf[WT_CIRC_NF][2];
     for (int k = 0; k < WT_CIRC_NF; k++) oh[k] = buf[k];
-    CHECK_STATUS(wt_circ_history(c, &h, rp, 0, t5, 2, oh), WT_OK, "homogeneous history");
+    CHECK_STATUS(wt__circ_history(c, &h, rp, 0, t5, 2, oh), WT_OK, "homogeneous history");
     CHECK(buf[0][0] > 0 && buf[0][0] < u_lame, "u(r_p, 5 us) = %.3e in (0, static)", buf[0][0]);
     CHECK_ABS(buf[2][0], -1.0, 1e-6, "sigma_rr(r_p, 5 us) = -p0 f exactly (static-dynamic superposition)");
     /* mixed conditions: prescribed velocity then release, on the same cylinder's axisymmetric
@@ -171,10 +171,10 @@ int main(void)
     wt_radial_layer_def lay = {ro, E, rho, nu};
     wt_radial_def rd = {WT_RADIAL_PLANE_STRAIN, WT_INNER_TRACTION, WT_OUTER_FREE, rp, 1, &lay, 0.0};
     wt_radial *rad = NULL;
-    CHECK_STATUS(wt_radial_create(&rd, &rad, &err), WT_OK, "plane-strain cylinder for the mixed conditions");
+    CHECK_STATUS(wt__radial_create(&rd, &rad, &err), WT_OK, "plane-strain cylinder for the mixed conditions");
     wt_radial_hist mh = {rp, bm[0], NULL, bm[2], NULL, NULL, NULL};
     wt_radial_load vl = {WT_LOAD_RADIAL_VELOCITY, 1.0, &vel, 0, 0, 0, WT_SLS_EXACT};
-    CHECK_STATUS(wt_radial_mixed(rad, &vl, 23e-6, 0.02e-6, 80, tm, 3, &mh, 1, pb, NULL), WT_OK, "mixed problem solves");
+    CHECK_STATUS(wt__radial_mixed(rad, &vl, 23e-6, 0.02e-6, 80, tm, 3, &mh, 1, pb, NULL), WT_OK, "mixed problem solves");
     CHECK_REL(bm[0][0], 2.0 * (10e-6 - 0.5e-6), 2e-3, "bore follows the prescribed motion (10 us)");
     CHECK_REL(bm[0][1], 2.0 * (20e-6 - 0.5e-6), 2e-3, "bore follows the prescribed motion (20 us)");
     CHECK(pb[0] > 0 && pb[1] > 0, "pushing needs a positive bore pressure (%.3g, %.3g Pa)", pb[0], pb[1]);
@@ -184,21 +184,21 @@ int main(void)
     wt_circ_spec s80 = s;
     s80.n_radial = 80;
     wt_circ *c80 = NULL;
-    wt_circ_create(&s80, &c80, NULL, &err);
-    const double *f80 = wt_circ_mode_freqs(c80, 0, &nh);
-    CHECK(nh == 80 && fabs(f80[79] - wt_radial_omega(rad, 79) / (2 * M_PI)) <= 1e-12 * f80[79],
+    wt__circ_create(&s80, &c80, NULL, &err);
+    const double *f80 = wt__circ_mode_freqs(c80, 0, &nh);
+    CHECK(nh == 80 && fabs(f80[79] - wt__radial_omega(rad, 79) / (2 * M_PI)) <= 1e-12 * f80[79],
           "Galerkin n = 0 trial functions are the plane-strain modes (80th: %.6g Hz)", f80[79]);
-    wt_circ_free(c80);
+    wt__circ_free(c80);
     wt_radial_hist mh2 = mh;
     wt_radial_load dl = vl;
     dl.kind = WT_LOAD_RADIAL_DISPLACEMENT;
-    CHECK_STATUS(wt_radial_mixed(rad, &dl, 23e-6, 0.0, 80, tm, 3, &mh2, 1, pb, NULL), WT_EINVAL, "mixed: zero step rejected");
-    wt_radial_free(rad);
+    CHECK_STATUS(wt__radial_mixed(rad, &dl, 23e-6, 0.0, 80, tm, 3, &mh2, 1, pb, NULL), WT_EINVAL, "mixed: zero step rejected");
+    wt__radial_free(rad);
     rd.inner = WT_INNER_DISPLACEMENT;
-    wt_radial_create(&rd, &rad, &err);
-    CHECK_STATUS(wt_radial_mixed(rad, &vl, 23e-6, 0.02e-6, 80, tm, 3, &mh, 1, pb, NULL), WT_EINVAL,
+    wt__radial_create(&rd, &rad, &err);
+    CHECK_STATUS(wt__radial_mixed(rad, &vl, 23e-6, 0.02e-6, 80, tm, 3, &mh, 1, pb, NULL), WT_EINVAL,
                  "mixed conditions need the modes of a traction-free bore");
-    wt_radial_free(rad);
+    wt__radial_free(rad);
 
     /* 4. inhomogeneous statics vs 2-D finite elements */
     wt_circ_spec si = s;
@@ -210,52 +210,52 @@ int main(void)
     si.enrich = 1;
     si.keep_m1 = 1;
     wt_circ *ci = NULL;
-    CHECK_STATUS(wt_circ_create(&si, &ci, NULL, &err), WT_OK, "E(theta) = E0 (1 + 0.5 cos 2 theta) builds");
+    CHECK_STATUS(wt__circ_create(&si, &ci, NULL, &err), WT_OK, "E(theta) = E0 (1 + 0.5 cos 2 theta) builds");
     wt_fe2d_spec fs = {.geom = WT_FE_POLAR, .a0 = rp, .a1 = ro, .b0 = 0, .b1 = M_PI / 2, .na = 30, .nb = 12, .grade = 20,
                     .E = E, .nu = nu, .rho = rho, .ncos = 1, .order = {2}, .coef = {0.5}, .fix_v_b0 = 1, .fix_v_b1 = 1};
-    wt_fe2d *fe = wt_fe2d_create(&fs);
-    int nd = wt_fe2d_ndof(fe), nna, nnb;
+    wt_fe2d *fe = wt__fe2d_create(&fs);
+    int nd = wt__fe2d_ndof(fe), nna, nnb;
     double *F = calloc(nd, sizeof(double)), *u = calloc(nd, sizeof(double));
-    wt_fe2d_pressure_a0(fe, 1.0, F);
-    CHECK(wt_fe2d_static(fe, F, u) == 0, "2-D FE static solve");
-    wt_fe2d_nodes(fe, &nna, &nnb);
+    wt__fe2d_pressure_a0(fe, 1.0, F);
+    CHECK(wt__fe2d_static(fe, F, u) == 0, "2-D FE static solve");
+    wt__fe2d_nodes(fe, &nna, &nnb);
     for (int k = 0; k < 3; k++) {
         double th = k * M_PI / 4, of[7];
-        wt_circ_static(ci, rp, th, o);
-        wt_fe2d_fields(fe, u, 0, k * (nnb - 1) / 2, 1.0, of);
+        wt__circ_static(ci, rp, th, o);
+        wt__fe2d_fields(fe, u, 0, k * (nnb - 1) / 2, 1.0, of);
         CHECK_REL(o[0], of[0], 0.01, "static u(r_p, %.0f deg) Galerkin %.4e = FE %.4e within 1%%", th * 180 / M_PI, o[0], of[0]);
         CHECK_ABS(o[6], of[6], 0.03, "static sigma_tt(r_p, %.0f deg) Galerkin %.3f = FE %.3f within 0.03 p0", th * 180 / M_PI, o[6], of[6]);
     }
-    wt_circ_static(ci, 2 * rp, 0.3, o);
+    wt__circ_static(ci, 2 * rp, 0.3, o);
     double o2[WT_CIRC_NF];
-    wt_circ_static(ci, 2 * rp, M_PI - 0.3, o2);
+    wt__circ_static(ci, 2 * rp, M_PI - 0.3, o2);
     CHECK_REL(o[0], o2[0], 1e-12, "static field symmetric about theta = pi/2");
     free(F);
     free(u);
-    wt_fe2d_free(fe);
-    wt_circ_free(ci);
-    wt_circ_free(c);
+    wt__fe2d_free(fe);
+    wt__circ_free(ci);
+    wt__circ_free(c);
 
     /* 5. errors */
     wt_circ_spec b = s;
     b.nu = 0.5;
-    CHECK_STATUS(wt_circ_create(&b, &c, NULL, &err), WT_EINVAL, "nu = 0.5 rejected");
+    CHECK_STATUS(wt__circ_create(&b, &c, NULL, &err), WT_EINVAL, "nu = 0.5 rejected");
     CHECK(c == NULL, "no model on error");
     b = s;
     b.n_cos = 2;
     b.cos_order[0] = 2, b.cos_coef[0] = 0.6, b.cos_order[1] = 4, b.cos_coef[1] = -0.5;
-    CHECK_STATUS(wt_circ_create(&b, &c, NULL, &err), WT_ERANGE, "sum |c_l| >= 1 rejected (E would vanish)");
+    CHECK_STATUS(wt__circ_create(&b, &c, NULL, &err), WT_ERANGE, "sum |c_l| >= 1 rejected (E would vanish)");
     b = s;
     b.n_cos = 1, b.cos_order[0] = 0, b.cos_coef[0] = 0.1;
-    CHECK_STATUS(wt_circ_create(&b, &c, NULL, &err), WT_EINVAL, "order 0 rejected");
+    CHECK_STATUS(wt__circ_create(&b, &c, NULL, &err), WT_EINVAL, "order 0 rejected");
     b = s;
     b.r_outer = b.r_inner;
-    CHECK_STATUS(wt_circ_create(&b, &c, NULL, &err), WT_EINVAL, "r_outer <= r_inner rejected");
-    CHECK_STATUS(wt_circ_homog_freqs(-1, rp, ro, cs, 24, 3, (double[3]){0}), WT_EINVAL, "negative order rejected");
+    CHECK_STATUS(wt__circ_create(&b, &c, NULL, &err), WT_EINVAL, "r_outer <= r_inner rejected");
+    CHECK_STATUS(wt__circ_homog_freqs(-1, rp, ro, cs, 24, 3, (double[3]){0}), WT_EINVAL, "negative order rejected");
     atomic_int cancel = 1;
     wt_progress pg;
     wt_progress_init(&pg);
     pg.cancel = &cancel;
-    CHECK_STATUS(wt_circ_create(&s, &c, &pg, &err), WT_ECANCELED, "cancel flag stops the build");
+    CHECK_STATUS(wt__circ_create(&s, &c, &pg, &err), WT_ECANCELED, "cancel flag stops the build");
     return check_done();
 }

@@ -103,12 +103,12 @@ int main(void)
     s.r_inner = 0.00635, s.r_outer = 0.0762, s.material.E = 3.1e8, s.material.poisson = 0.48, s.material.density = 930;
     s.n_cos = 1, s.cos_terms = &term, s.load.amplitude = 1, s.load.history = (wt_waves_history){2, th, fh};
     s.n_stations = 1, s.stations = &stn;
-    CHECK_ABS(wt_circ_fe_sector(&s), M_PI / 2, 1e-15, "cos 2 theta: the sector is a quarter turn");
+    CHECK_ABS(wt__circ_fe_sector(&s), M_PI / 2, 1e-15, "cos 2 theta: the sector is a quarter turn");
     atomic_int cancel = 1;
     wt_progress pg;
     wt_progress_init(&pg);
     pg.cancel = &cancel;
-    CHECK_STATUS(wt_circ_fe_histories(&s, 4, 2, t, 3, out, NULL, &pg), WT_ECANCELED, "the cancel flag stops the march");
-    CHECK_STATUS(wt_circ_fe_histories(&s, 0, 2, t, 3, out, NULL, NULL), WT_EINVAL, "an empty mesh is rejected");
+    CHECK_STATUS(wt__circ_fe_histories(&s, 4, 2, t, 3, out, NULL, &pg), WT_ECANCELED, "the cancel flag stops the march");
+    CHECK_STATUS(wt__circ_fe_histories(&s, 0, 2, t, 3, out, NULL, NULL), WT_EINVAL, "an empty mesh is rejected");
     return check_done();
 }

@@ -21,33 +21,33 @@ static const wt_waves_history jumpy = {5, tj, fj};
 
 static void test_eval(void)
 {
-    CHECK_ABS(wt_waves_history_eval(&trap, -1e-6), 0, 0, "zero before the first point");
-    CHECK_REL(wt_waves_history_eval(&trap, 0.25e-6), 0.25, 1e-14, "rise");
-    CHECK_REL(wt_waves_history_eval(&trap, 5e-6), 1.0, 1e-14, "plateau");
-    CHECK_REL(wt_waves_history_eval(&trap, 9.75e-6), 0.25, 1e-12, "fall");
-    CHECK_ABS(wt_waves_history_eval(&trap, 11e-6), 0, 0, "zero after the last point");
-    CHECK_REL(wt_waves_history_slope(&trap, 0.5e-6), 1e6, 1e-12, "slope of the rise");
-    CHECK_REL(wt_waves_history_slope(&trap, 9.5e-6), -1e6, 1e-12, "slope of the fall");
-    CHECK_ABS(wt_waves_history_slope(&trap, 20e-6), 0, 0, "slope zero after");
-    CHECK_ABS(wt_waves_history_eval(&jumpy, 0.4e-6), 0, 0, "jumpy: zero before start");
-    CHECK_REL(wt_waves_history_eval(&jumpy, 0.5e-6), 0.8, 1e-14, "jumpy: value at the start");
-    CHECK_REL(wt_waves_history_eval(&jumpy, 3e-6), -0.4, 1e-14, "jump: the later value at the instant");
-    CHECK_REL(wt_waves_history_eval(&jumpy, 2.9999e-6), 1.6 - 0.8 * 1e-4 / 2.5, 1e-10, "jump: left side");
-    CHECK_REL(wt_waves_history_eval(&jumpy, 8e-6), 0.7, 1e-14, "value at the last point");
-    CHECK_ABS(wt_waves_history_eval(&jumpy, 8.000001e-6), 0, 0, "drop to zero after the last point");
-    CHECK_REL(wt_waves_history_slope(&jumpy, 8e-6), 0.25e6, 1e-12, "slope at the last point from the left");
+    CHECK_ABS(wt__waves_history_eval(&trap, -1e-6), 0, 0, "zero before the first point");
+    CHECK_REL(wt__waves_history_eval(&trap, 0.25e-6), 0.25, 1e-14, "rise");
+    CHECK_REL(wt__waves_history_eval(&trap, 5e-6), 1.0, 1e-14, "plateau");
+    CHECK_REL(wt__waves_history_eval(&trap, 9.75e-6), 0.25, 1e-12, "fall");
+    CHECK_ABS(wt__waves_history_eval(&trap, 11e-6), 0, 0, "zero after the last point");
+    CHECK_REL(wt__waves_history_slope(&trap, 0.5e-6), 1e6, 1e-12, "slope of the rise");
+    CHECK_REL(wt__waves_history_slope(&trap, 9.5e-6), -1e6, 1e-12, "slope of the fall");
+    CHECK_ABS(wt__waves_history_slope(&trap, 20e-6), 0, 0, "slope zero after");
+    CHECK_ABS(wt__waves_history_eval(&jumpy, 0.4e-6), 0, 0, "jumpy: zero before start");
+    CHECK_REL(wt__waves_history_eval(&jumpy, 0.5e-6), 0.8, 1e-14, "jumpy: value at the start");
+    CHECK_REL(wt__waves_history_eval(&jumpy, 3e-6), -0.4, 1e-14, "jump: the later value at the instant");
+    CHECK_REL(wt__waves_history_eval(&jumpy, 2.9999e-6), 1.6 - 0.8 * 1e-4 / 2.5, 1e-10, "jump: left side");
+    CHECK_REL(wt__waves_history_eval(&jumpy, 8e-6), 0.7, 1e-14, "value at the last point");
+    CHECK_ABS(wt__waves_history_eval(&jumpy, 8.000001e-6), 0, 0, "drop to zero after the last point");
+    CHECK_REL(wt__waves_history_slope(&jumpy, 8e-6), 0.25e6, 1e-12, "slope at the last point from the left");
     /* one-sided limits: they differ from the value at the jumps only */
-    CHECK_REL(wt_waves_history_limit(&jumpy, 3e-6, -1), 1.6, 1e-14, "limit from the left at the jump");
-    CHECK_REL(wt_waves_history_limit(&jumpy, 3e-6, +1), -0.4, 1e-14, "limit from the right at the jump");
-    CHECK_ABS(wt_waves_history_limit(&jumpy, 0.5e-6, -1), 0, 0, "left of the start: 0");
-    CHECK_REL(wt_waves_history_limit(&jumpy, 0.5e-6, +1), 0.8, 1e-14, "right of the start: the first value");
-    CHECK_REL(wt_waves_history_limit(&jumpy, 8e-6, -1), 0.7, 1e-14, "left of the end: the last value");
-    CHECK_ABS(wt_waves_history_limit(&jumpy, 8e-6, +1), 0, 0, "right of the end: 0");
+    CHECK_REL(wt__waves_history_limit(&jumpy, 3e-6, -1), 1.6, 1e-14, "limit from the left at the jump");
+    CHECK_REL(wt__waves_history_limit(&jumpy, 3e-6, +1), -0.4, 1e-14, "limit from the right at the jump");
+    CHECK_ABS(wt__waves_history_limit(&jumpy, 0.5e-6, -1), 0, 0, "left of the start: 0");
+    CHECK_REL(wt__waves_history_limit(&jumpy, 0.5e-6, +1), 0.8, 1e-14, "right of the start: the first value");
+    CHECK_REL(wt__waves_history_limit(&jumpy, 8e-6, -1), 0.7, 1e-14, "left of the end: the last value");
+    CHECK_ABS(wt__waves_history_limit(&jumpy, 8e-6, +1), 0, 0, "right of the end: 0");
     int same = 1;
     for (int i = 0; i <= 100; i++) {
-        double t = 0.1e-6 * i + 0.013e-6, v = wt_waves_history_eval(&jumpy, t);
-        same &= wt_waves_history_limit(&jumpy, t, -1) == v && wt_waves_history_limit(&jumpy, t, +1) == v &&
-                wt_waves_history_limit(&jumpy, t, 0) == v;
+        double t = 0.1e-6 * i + 0.013e-6, v = wt__waves_history_eval(&jumpy, t);
+        same &= wt__waves_history_limit(&jumpy, t, -1) == v && wt__waves_history_limit(&jumpy, t, +1) == v &&
+                wt__waves_history_limit(&jumpy, t, 0) == v;
     }
     CHECK(same, "away from the jumps both limits are the value");
 }
@@ -62,7 +62,7 @@ static double integrand(double s, void *p)
     const struct qp *q = p;
     double w = 1.0;
     for (int i = 1; i < q->k; i++) w *= (q->t - s) / i;
-    return w * wt_waves_history_eval(q->h, s);
+    return w * wt__waves_history_eval(q->h, s);
 }
 
 static void test_integrals(void)
@@ -81,14 +81,14 @@ static void test_integrals(void)
                 for (size_t i = 0; i < hs[ih]->n; i++)
                     if (hs[ih]->t[i] > pts[np - 1] && hs[ih]->t[i] < times[it]) pts[np++] = hs[ih]->t[i];
                 pts[np++] = times[it];
-                double got = wt_waves_history_integral(hs[ih], k, times[it]), want, abserr;
+                double got = wt__waves_history_integral(hs[ih], k, times[it]), want, abserr;
                 gsl_integration_qagp(&F, pts, np, 0, 1e-13, 200, ws, &want, &abserr);
                 double scale = pow(times[it], k);
                 CHECK_ABS(got / scale, want / scale, 1e-11, "%s history, %d-fold integral at %.2g s vs quadrature",
                           ih ? "jumpy" : "trapezoid", k, times[it]);
             }
-    CHECK_REL(wt_waves_history_integral(&trap, 1, 30e-6), 9e-6, 1e-12, "impulse of the 10 us trapezoid = 9 us");
-    CHECK_REL(wt_waves_history_integral(&trap, 0, 5e-6), 1.0, 0, "0-fold integral is the value");
+    CHECK_REL(wt__waves_history_integral(&trap, 1, 30e-6), 9e-6, 1e-12, "impulse of the 10 us trapezoid = 9 us");
+    CHECK_REL(wt__waves_history_integral(&trap, 0, 5e-6), 1.0, 0, "0-fold integral is the value");
     gsl_integration_workspace_free(ws);
 }
 
@@ -101,7 +101,7 @@ struct op {
 static int rhs(double t, const double y[], double f[], void *p)
 {
     const struct op *o = p;
-    double q = o->h ? wt_waves_history_eval(o->h, t) : o->qa + (o->qb - o->qa) * (t - o->h0) / o->hh;
+    double q = o->h ? wt__waves_history_eval(o->h, t) : o->qa + (o->qb - o->qa) * (t - o->h0) / o->hh;
     f[0] = y[1];
     f[1] = q - 2 * o->z * o->w * y[1] - o->w * o->w * y[0];
     return GSL_SUCCESS;
@@ -126,7 +126,7 @@ static void test_step(void)
             for (int ih = 0; ih < 3; ih++) {
                 double w = ws[iw], z = zs[iz], h = hs[ih];
                 wt_osc_step s;
-                wt_osc_step_init(&s, w, z, h);
+                wt__osc_step_init(&s, w, z, h);
                 double y = 2e-9, v = -3e-3, qa = 1.7, qb = -0.4;
                 struct op o = {w, z, NULL, qa, qb, 0.0, h};
                 double r[2] = {y, v};
@@ -139,20 +139,20 @@ static void test_step(void)
             }
     /* Both branches of the propagator meet at omega h = 1. */
     wt_osc_step a, b;
-    wt_osc_step_init(&a, 1.0 / 1e-6 * (1 - 1e-12), 0.3, 1e-6);
-    wt_osc_step_init(&b, 1.0 / 1e-6 * (1 + 1e-12), 0.3, 1e-6);
+    wt__osc_step_init(&a, 1.0 / 1e-6 * (1 - 1e-12), 0.3, 1e-6);
+    wt__osc_step_init(&b, 1.0 / 1e-6 * (1 + 1e-12), 0.3, 1e-6);
     CHECK_REL(a.b1a, b.b1a, 1e-9, "series and closed form agree at omega h = 1 (b1a)");
     CHECK_REL(a.b2b, b.b2b, 1e-9, "series and closed form agree at omega h = 1 (b2b)");
     CHECK_REL(a.a12, b.a12, 1e-9, "series and closed form agree at omega h = 1 (a12)");
     /* The over-damped branches (hyperbolic near critical, real roots beyond) meet too. */
     double zo = 1.2, wo = 0.5 / (1e-6 * sqrt(zo * zo - 1));
-    wt_osc_step_init(&a, wo * (1 - 1e-12), zo, 1e-6);
-    wt_osc_step_init(&b, wo * (1 + 1e-12), zo, 1e-6);
+    wt__osc_step_init(&a, wo * (1 - 1e-12), zo, 1e-6);
+    wt__osc_step_init(&b, wo * (1 + 1e-12), zo, 1e-6);
     CHECK_REL(a.b1a, b.b1a, 1e-9, "over-damped: hyperbolic and real-root forms agree (b1a)");
     CHECK_REL(a.b2b, b.b2b, 1e-9, "over-damped: hyperbolic and real-root forms agree (b2b)");
     CHECK_REL(a.a11, b.a11, 1e-9, "over-damped: hyperbolic and real-root forms agree (a11)");
     /* Rigid body: y'' = q exactly. */
-    wt_osc_step_init(&a, 0.0, 0.0, 2.0);
+    wt__osc_step_init(&a, 0.0, 0.0, 2.0);
     double y = 1.0, v = 0.5;
     wt_osc_step_apply(&a, 3.0, 6.0, &y, &v);
     CHECK_REL(y, 1.0 + 0.5 * 2 + 3.0 * 4 / 2 + 1.5 * 8 / 6, 1e-14,
@@ -166,7 +166,7 @@ static void test_response(void)
      * (t - sin(w t)/w)/w^2 weighted by the slope changes (appendix M Eq. 23b). */
     double w = 2 * M_PI * 6.1e3, ts[7] = {0, 0.5e-6, 1e-6, 5e-6, 9.5e-6, 10e-6, 37e-6};
     double y[7], yd[7], ydd[7], yddd[7];
-    CHECK_STATUS(wt_osc_response(&trap, w, 0.0, ts, 7, y, yd, ydd, yddd), WT_OK, "response of the trapezoid");
+    CHECK_STATUS(wt__osc_response(&trap, w, 0.0, ts, 7, y, yd, ydd, yddd), WT_OK, "response of the trapezoid");
     int ok = 1;
     double maxerr = 0;
     for (int k = 0; k < 7; k++) {
@@ -193,7 +193,7 @@ static void test_response(void)
         double om = zw[c][0], ze = zw[c][1];
         double tq[] = {0.2e-6, 2e-6, 3e-6, 4.1e-6, 8e-6, 12.5e-6};
         double yq[6], vq[6];
-        CHECK_STATUS(wt_osc_response(&jumpy, om, ze, tq, 6, yq, vq, NULL, NULL), WT_OK, "jumpy response");
+        CHECK_STATUS(wt__osc_response(&jumpy, om, ze, tq, 6, yq, vq, NULL, NULL), WT_OK, "jumpy response");
         struct op o = {om, ze, &jumpy, 0, 0, 0, 0};
         double r[2] = {0, 0}, t0 = jumpy.t[0];
         double stops[] = {3e-6, 6e-6, 8e-6};
@@ -222,21 +222,21 @@ static void test_response(void)
     /* Exact at any time: the value at 37 us does not depend on the sampling that led there. */
     double coarse[2] = {0, 37e-6}, fine[4001], yc[2], yf[4001];
     for (int k = 0; k <= 4000; k++) fine[k] = 37e-6 * k / 4000.0;
-    wt_osc_response(&trap, 8.3e5, 0.02, coarse, 2, yc, NULL, NULL, NULL);
-    wt_osc_response(&trap, 8.3e5, 0.02, fine, 4001, yf, NULL, NULL, NULL);
+    wt__osc_response(&trap, 8.3e5, 0.02, coarse, 2, yc, NULL, NULL, NULL);
+    wt__osc_response(&trap, 8.3e5, 0.02, fine, 4001, yf, NULL, NULL, NULL);
     CHECK_REL(yc[1], yf[4000], 1e-10, "response independent of the sampling (2 vs 4001 times)");
 
     /* A single point is a zero-width load: no response. */
     double t1[] = {2e-6}, f1[] = {5.0}, y1[2], tq1[] = {1e-6, 5e-6};
     wt_waves_history one = {1, t1, f1};
-    CHECK_STATUS(wt_osc_response(&one, 1e5, 0, tq1, 2, y1, NULL, NULL, NULL), WT_OK, "single-point history");
+    CHECK_STATUS(wt__osc_response(&one, 1e5, 0, tq1, 2, y1, NULL, NULL, NULL), WT_OK, "single-point history");
     CHECK(y1[0] == 0 && y1[1] == 0, "single point gives no response");
 
-    CHECK_STATUS(wt_osc_response(&trap, -1.0, 0.0, ts, 7, y, NULL, NULL, NULL), WT_EINVAL, "negative omega refused");
-    CHECK_STATUS(wt_osc_response(&trap, 1.0, -0.1, ts, 7, y, NULL, NULL, NULL), WT_EINVAL, "negative zeta refused");
-    CHECK_STATUS(wt_osc_response(&trap, 1.0, INFINITY, ts, 7, y, NULL, NULL, NULL), WT_EINVAL, "infinite zeta refused");
+    CHECK_STATUS(wt__osc_response(&trap, -1.0, 0.0, ts, 7, y, NULL, NULL, NULL), WT_EINVAL, "negative omega refused");
+    CHECK_STATUS(wt__osc_response(&trap, 1.0, -0.1, ts, 7, y, NULL, NULL, NULL), WT_EINVAL, "negative zeta refused");
+    CHECK_STATUS(wt__osc_response(&trap, 1.0, INFINITY, ts, 7, y, NULL, NULL, NULL), WT_EINVAL, "infinite zeta refused");
     double back[] = {2e-6, 1e-6};
-    CHECK_STATUS(wt_osc_response(&trap, 1.0, 0.0, back, 2, y, NULL, NULL, NULL), WT_EINVAL, "decreasing times refused");
+    CHECK_STATUS(wt__osc_response(&trap, 1.0, 0.0, back, 2, y, NULL, NULL, NULL), WT_EINVAL, "decreasing times refused");
 }
 
 /* First-order lag z' = lambda z + q: closed forms and sampling independence. */
@@ -248,8 +248,8 @@ static void test_lag(void)
     double lams[] = {-1e6, -5e4, -3e2, 0.0, 2e3};
     for (int i = 0; i < 5; i++) {
         double l = lams[i], t[3] = {1e-6, 20e-6, 73e-6}, z[3], zr[3];
-        CHECK_STATUS(wt_lag_response(&step, l, t, 3, z), WT_OK, "lag response (lambda %.3g)", l);
-        wt_lag_response(&ramp, l, t, 3, zr);
+        CHECK_STATUS(wt__lag_response(&step, l, t, 3, z), WT_OK, "lag response (lambda %.3g)", l);
+        wt__lag_response(&ramp, l, t, 3, zr);
         int ok = 1;
         for (int k = 0; k < 3; k++) {
             double x = l * t[k];
@@ -261,12 +261,12 @@ static void test_lag(void)
     }
     double t2[2] = {0, 37e-6}, tf[4001], z2[2], zf[4001];
     for (int k = 0; k <= 4000; k++) tf[k] = 37e-6 * k / 4000.0;
-    wt_lag_response(&trap, -2e5, t2, 2, z2);
-    wt_lag_response(&trap, -2e5, tf, 4001, zf);
+    wt__lag_response(&trap, -2e5, t2, 2, z2);
+    wt__lag_response(&trap, -2e5, tf, 4001, zf);
     CHECK_REL(z2[1], zf[4000], 1e-11, "lag response independent of the sampling");
-    CHECK_STATUS(wt_lag_response(&trap, NAN, t2, 2, z2), WT_EINVAL, "lag: non-finite lambda refused");
+    CHECK_STATUS(wt__lag_response(&trap, NAN, t2, 2, z2), WT_EINVAL, "lag: non-finite lambda refused");
     double back[] = {2e-6, 1e-6};
-    CHECK_STATUS(wt_lag_response(&trap, -1.0, back, 2, z2), WT_EINVAL, "lag: decreasing times refused");
+    CHECK_STATUS(wt__lag_response(&trap, -1.0, back, 2, z2), WT_EINVAL, "lag: decreasing times refused");
 }
 
 int main(void)

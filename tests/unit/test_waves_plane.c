@@ -26,7 +26,7 @@ static wt_radial *make(wt_radial_kind kind, wt_radial_inner inner, wt_waves_oute
     wt_radial_def d = {kind, inner, outer, RP, L ? nl : 1, L ? L : &one, bf};
     wt_radial *s = NULL;
     wt_error e = {0};
-    if (wt_radial_create(&d, &s, &e) != WT_OK) {
+    if (wt__radial_create(&d, &s, &e) != WT_OK) {
         printf("# create failed: %s\n", e.message);
         exit(2);
     }
@@ -41,8 +41,8 @@ static void test_statics(void)
     double rs[] = {RP, 0.011, 0.03, RO};
     for (int i = 0; i < 4; i++) {
         double r = rs[i], u, du, srr, stt, szz;
-        wt_radial_static(s, r, &u, &du);
-        wt_radial_stress(s, r, u, du, &srr, &stt, &szz, NULL);
+        wt__radial_static(s, r, &u, &du);
+        wt__radial_stress(s, r, u, du, &srr, &stt, &szz, NULL);
         /* Lame, internal pressure 1, free outer, plane strain (stress positive in tension). */
         double ul = k * ((1 - 2 * NU) * (1 + NU) / E0 * r + (1 + NU) / E0 * RO * RO / r);
         CHECK_REL(u, ul, 1e-12, "plane strain static u at r = %.4g m (Lame)", r);
@@ -50,55 +50,55 @@ static void test_statics(void)
         CHECK_REL(stt, k * (1 + RO * RO / (r * r)), 1e-12, "static sigma_tt at r = %.4g m (Lame)", r);
         CHECK_REL(szz, 2 * NU * k, 1e-11, "static sigma_zz = 2 nu p k (plane strain)");
     }
-    wt_radial_free(s);
+    wt__radial_free(s);
     s = make(WT_RADIAL_PLANE_STRESS, WT_INNER_TRACTION, WT_OUTER_FREE, 0, NULL, 0);
     for (int i = 0; i < 4; i++) {
         double r = rs[i], u, du, szz;
-        wt_radial_static(s, r, &u, &du);
-        wt_radial_stress(s, r, u, du, NULL, NULL, &szz, NULL);
+        wt__radial_static(s, r, &u, &du);
+        wt__radial_stress(s, r, u, du, NULL, NULL, &szz, NULL);
         CHECK_REL(u, k / E0 * ((1 - NU) * r + (1 + NU) * RO * RO / r), 1e-12, "plane stress static u at r = %.4g m", r);
         CHECK(szz == 0, "plane stress sigma_zz = 0");
     }
-    wt_radial_free(s);
+    wt__radial_free(s);
     /* Seed Eq. (C8): unit displacement at r_p, free outer (r_c = r_o). */
     s = make(WT_RADIAL_PLANE_STRAIN, WT_INNER_DISPLACEMENT, WT_OUTER_FREE, 0, NULL, 0);
     double A = RP / (RP * RP + (lam + mu) * RO * RO / mu), B = RP * (1 - A * RP);
     for (int i = 0; i < 4; i++) {
         double u, du;
-        wt_radial_static(s, rs[i], &u, &du);
+        wt__radial_static(s, rs[i], &u, &du);
         CHECK_REL(u, A * rs[i] + B / rs[i], 1e-12, "static u_s = A r + B / r of Eq. (C8) at r = %.4g m", rs[i]);
     }
-    wt_radial_free(s);
+    wt__radial_free(s);
     /* Fixed outer: u(r_o) = 0. */
     s = make(WT_RADIAL_PLANE_STRAIN, WT_INNER_DISPLACEMENT, WT_OUTER_FIXED, 0, NULL, 0);
     double u, du;
-    wt_radial_static(s, RO, &u, &du);
+    wt__radial_static(s, RO, &u, &du);
     CHECK_ABS(u, 0, 1e-14, "fixed outer: u_s(r_o) = 0");
-    wt_radial_static(s, RP, &u, &du);
+    wt__radial_static(s, RP, &u, &du);
     CHECK_REL(u, 1, 1e-14, "u_s(r_p) = 1");
-    wt_radial_free(s);
+    wt__radial_free(s);
     /* Seed Eq. (D4): pure shear with the body force b_f (lengths in m). */
     double bf = 2 / (RO * RO * log(RP) - RP * RP / 2);
     s = make(WT_RADIAL_SHEAR, WT_INNER_DISPLACEMENT, WT_OUTER_FREE, 0, NULL, bf);
     for (int i = 0; i < 4; i++) {
         double r = rs[i], trz;
-        wt_radial_static(s, r, &u, &du);
-        wt_radial_stress(s, r, u, du, NULL, NULL, NULL, &trz);
+        wt__radial_static(s, r, &u, &du);
+        wt__radial_stress(s, r, u, du, NULL, NULL, NULL, &trz);
         double D = 2 * RO * RO * log(RP) - RP * RP;
         CHECK_REL(u, (2 * RO * RO * log(r) - r * r) / D, 1e-12, "pure shear w_s of Eq. (D4) at r = %.4g m", r);
         CHECK_ABS(trz, E0 / (1 + NU) * (RO * RO - r * r) / (D * r), 1e-9 * E0 / RP, "tau_rz of Eq. (D4) at r = %.4g m", r);
     }
-    wt_radial_free(s);
+    wt__radial_free(s);
     /* Free-free shear under traction: inertia relief, tau(r_p) = -1, tau(r_o) = 0. */
     s = make(WT_RADIAL_SHEAR, WT_INNER_TRACTION, WT_OUTER_FREE, 0, NULL, 0);
     double trz;
-    wt_radial_static(s, RP, &u, &du);
-    wt_radial_stress(s, RP, u, du, NULL, NULL, NULL, &trz);
+    wt__radial_static(s, RP, &u, &du);
+    wt__radial_stress(s, RP, u, du, NULL, NULL, NULL, &trz);
     CHECK_REL(trz, -1, 1e-12, "shear traction: tau_rz(r_p) = -1");
-    wt_radial_static(s, RO, &u, &du);
-    wt_radial_stress(s, RO, u, du, NULL, NULL, NULL, &trz);
+    wt__radial_static(s, RO, &u, &du);
+    wt__radial_stress(s, RO, u, du, NULL, NULL, NULL, &trz);
     CHECK_ABS(trz, 0, 1e-12, "inertia relief: tau_rz(r_o) = 0");
-    wt_radial_free(s);
+    wt__radial_free(s);
 }
 
 struct qp {
@@ -114,11 +114,11 @@ static double integrand(double r, void *p)
     if (q->what == 2)
         a = 1, da = 0;
     else
-        wt_radial_mode(q->s, q->i, r, &a, &da);
+        wt__radial_mode(q->s, q->i, r, &a, &da);
     if (q->what == 0)
-        wt_radial_mode(q->s, q->j, r, &b, &db);
+        wt__radial_mode(q->s, q->j, r, &b, &db);
     else
-        wt_radial_static(q->s, r, &b, &db);
+        wt__radial_static(q->s, r, &b, &db);
     return q->rho * a * b * r;
 }
 
@@ -150,14 +150,14 @@ static void test_integrals(void)
     for (int ik = 0; ik < 2; ik++)
         for (int ii = 0; ii < 2; ii++) {
             wt_radial *s = make(kinds[ik], inners[ii], ik ? WT_OUTER_FIXED : WT_OUTER_FREE, 3, L, 0);
-            CHECK_STATUS(wt_radial_solve_modes(s, 40), WT_OK, "40 modes of a 3-segment cylinder");
+            CHECK_STATUS(wt__radial_solve_modes(s, 40), WT_OK, "40 modes of a 3-segment cylinder");
             size_t js[] = {0, 1, 7, 39};
             for (int a = 0; a < 4; a++) {
                 size_t j = js[a];
                 double N = quad(s, j, j, 0, edges, rho, 3, ws), Na = quad(s, j, 0, 1, edges, rho, 3, ws);
-                CHECK_REL(wt_radial_norm(s, j), N, 1e-8, "%s %s: analytic norm of mode %zu vs quadrature",
+                CHECK_REL(wt__radial_norm(s, j), N, 1e-8, "%s %s: analytic norm of mode %zu vs quadrature",
                           ik ? "shear" : "plane strain", ii ? "displacement" : "traction", j);
-                CHECK_ABS(wt_radial_participation(s, j) / sqrt(N), Na / sqrt(N),
+                CHECK_ABS(wt__radial_participation(s, j) / sqrt(N), Na / sqrt(N),
                           1e-8 * fabs(quad(s, 0, 0, 2, edges, rho, 3, ws)) / sqrt(N) + 1e-9 * fabs(Na) / sqrt(N),
                           "%s %s: Green's-identity N_a of mode %zu vs quadrature", ik ? "shear" : "plane strain",
                           ii ? "displacement" : "traction", j);
@@ -166,20 +166,20 @@ static void test_integrals(void)
             size_t pairs[][2] = {{0, 1}, {0, 39}, {3, 4}, {10, 20}, {38, 39}};
             for (int p = 0; p < 5; p++) {
                 size_t i = pairs[p][0], j = pairs[p][1];
-                double o = quad(s, i, j, 0, edges, rho, 3, ws) / sqrt(wt_radial_norm(s, i) * wt_radial_norm(s, j));
+                double o = quad(s, i, j, 0, edges, rho, 3, ws) / sqrt(wt__radial_norm(s, i) * wt__radial_norm(s, j));
                 if (fabs(o) > worst) worst = fabs(o);
             }
             CHECK(worst < 1e-8, "modes orthogonal in int rho phi_i phi_j r dr (worst %.2g)", worst);
             /* Each mode satisfies the boundary conditions. */
             double phi, dphi, srr, trz;
-            wt_radial_mode(s, 5, RP, &phi, &dphi);
-            wt_radial_stress(s, RP, phi, dphi, &srr, NULL, NULL, &trz);
+            wt__radial_mode(s, 5, RP, &phi, &dphi);
+            wt__radial_stress(s, RP, phi, dphi, &srr, NULL, NULL, &trz);
             double sig = ik ? trz : srr, scale = (ik ? 1.0 : 3.0) * 4.5e8 * (fabs(dphi) + fabs(phi) / RP) + 1e-300;
             if (ii)
                 CHECK_ABS(phi, 0, 1e-12 * fabs(dphi) * RO, "mode 5: u(r_p) = 0");
             else
                 CHECK_ABS(sig / scale, 0, 1e-11, "mode 5: sigma(r_p) = 0");
-            wt_radial_free(s);
+            wt__radial_free(s);
         }
     gsl_integration_workspace_free(ws);
 }
@@ -213,10 +213,10 @@ static void test_dispersion(void)
     for (int c = 0; c < 2; c++) {
         wt_radial *s = make(cases[c].kind, WT_INNER_DISPLACEMENT, WT_OUTER_FREE, 0, NULL, 0);
         size_t n = 120;
-        CHECK_STATUS(wt_radial_solve_modes(s, n), WT_OK, "%zu modes (%s)", n, cases[c].name);
+        CHECK_STATUS(wt__radial_solve_modes(s, n), WT_OK, "%zu modes (%s)", n, cases[c].name);
         /* Independent: scan the seed's determinant on a fine grid and refine each sign change
          * by bisection; the roots must be the modes, one for one. */
-        double kmax = 0.5 * (wt_radial_omega(s, n - 1) + wt_radial_omega(s, n - 2)) / cases[c].c;
+        double kmax = 0.5 * (wt__radial_omega(s, n - 1) + wt__radial_omega(s, n - 2)) / cases[c].c;
         int m = 60000, found = 0, match = 1;
         double prev = cases[c].det(kmax / m), worst = 0;
         for (int i = 2; i <= m; i++) {
@@ -232,7 +232,7 @@ static void test_dispersion(void)
                 }
                 double w = 0.5 * (a + b) * cases[c].c;
                 if ((size_t)found < n) {
-                    double e = fabs(w - wt_radial_omega(s, (size_t)found)) / w;
+                    double e = fabs(w - wt__radial_omega(s, (size_t)found)) / w;
                     if (e > worst) worst = e;
                 }
                 found++;
@@ -243,21 +243,21 @@ static void test_dispersion(void)
         CHECK(match, "%s: the seed's determinant has %d roots below omega_%zu, the solver %zu", cases[c].name, found, n - 1,
               n - 1);
         CHECK(worst < 1e-11, "%s: roots agree with the determinant's to %.2g", cases[c].name, worst);
-        CHECK(wt_radial_count_below(s, 0.5 * (wt_radial_omega(s, 49) + wt_radial_omega(s, 50))) == 50,
+        CHECK(wt__radial_count_below(s, 0.5 * (wt__radial_omega(s, 49) + wt__radial_omega(s, 50))) == 50,
               "%s: Sturm count between modes 50 and 51 is 50", cases[c].name);
-        wt_radial_free(s);
+        wt__radial_free(s);
     }
     /* Plane strain, free-free (the appendix-M pressure case): fundamental 6.1 kHz (seed). */
     wt_radial *s = make(WT_RADIAL_PLANE_STRAIN, WT_INNER_TRACTION, WT_OUTER_FREE, 0, NULL, 0);
-    wt_radial_solve_modes(s, 3);
-    CHECK_REL(wt_radial_omega(s, 0) / (2 * M_PI), 6.1e3, 0.01, "fundamental axisymmetric resonance 6.1 kHz (appendix M)");
-    CHECK_REL(wt_radial_speed(s, 0), 6.74e4 * 0.0254, 2e-3, "c_eps = c_d of Table I");
-    wt_radial_free(s);
+    wt__radial_solve_modes(s, 3);
+    CHECK_REL(wt__radial_omega(s, 0) / (2 * M_PI), 6.1e3, 0.01, "fundamental axisymmetric resonance 6.1 kHz (appendix M)");
+    CHECK_REL(wt__radial_speed(s, 0), 6.74e4 * 0.0254, 2e-3, "c_eps = c_d of Table I");
+    wt__radial_free(s);
     s = make(WT_RADIAL_SHEAR, WT_INNER_TRACTION, WT_OUTER_FREE, 0, NULL, 0);
-    wt_radial_solve_modes(s, 2);
-    CHECK(wt_radial_omega(s, 0) > 0.5 * cs / RO, "free-free shear: the rigid mode is not among the elastic ones");
-    CHECK_REL(wt_radial_speed(s, 0), 1.322e4 * 0.0254, 2e-3, "c_s of Table I");
-    wt_radial_free(s);
+    wt__radial_solve_modes(s, 2);
+    CHECK(wt__radial_omega(s, 0) > 0.5 * cs / RO, "free-free shear: the rigid mode is not among the elastic ones");
+    CHECK_REL(wt__radial_speed(s, 0), 1.322e4 * 0.0254, 2e-3, "c_s of Table I");
+    wt__radial_free(s);
 }
 
 static void hist_alloc(wt_radial_hist *h, double r, size_t n)
@@ -301,10 +301,10 @@ static void test_segments(void)
         hist_alloc(&ha[i], rs[i], nt);
         hist_alloc(&hb[i], rs[i], nt);
     }
-    CHECK_STATUS(wt_radial_response(one, &ld, n, t, nt, ha, 4, NULL), WT_OK, "one-piece response");
-    CHECK_STATUS(wt_radial_response(cut, &ld, n, t, nt, hb, 4, NULL), WT_OK, "45-segment response");
+    CHECK_STATUS(wt__radial_response(one, &ld, n, t, nt, ha, 4, NULL), WT_OK, "one-piece response");
+    CHECK_STATUS(wt__radial_response(cut, &ld, n, t, nt, hb, 4, NULL), WT_OK, "45-segment response");
     double wf = 0;
-    for (size_t j = 0; j < n; j++) wf = fmax(wf, fabs(wt_radial_omega(cut, j) / wt_radial_omega(one, j) - 1));
+    for (size_t j = 0; j < n; j++) wf = fmax(wf, fabs(wt__radial_omega(cut, j) / wt__radial_omega(one, j) - 1));
     CHECK(wf < 1e-12, "45 segments: the 200 frequencies equal the one-piece ones (%.2g)", wf);
     double worst = 0;
     for (int i = 0; i < 4; i++) {
@@ -320,8 +320,8 @@ static void test_segments(void)
         free(ha[i].disp);
         free(hb[i].disp);
     }
-    wt_radial_free(one);
-    wt_radial_free(cut);
+    wt__radial_free(one);
+    wt__radial_free(cut);
 }
 
 static void test_loads(void)
@@ -338,8 +338,8 @@ static void test_loads(void)
     wt_radial_hist a, b;
     hist_alloc(&a, 2 * RP, nt);
     hist_alloc(&b, 2 * RP, nt);
-    wt_radial_response(s, &lv, 100, t, nt, &a, 1, NULL);
-    wt_radial_response(s, &lu, 100, t, nt, &b, 1, NULL);
+    wt__radial_response(s, &lv, 100, t, nt, &a, 1, NULL);
+    wt__radial_response(s, &lu, 100, t, nt, &b, 1, NULL);
     double p, d = maxdiff(a.disp, b.disp, nt, &p);
     CHECK(d <= 1e-10 * p, "radial velocity step = displacement ramp: u (%.2g)", d / p);
     d = maxdiff(a.srr, b.srr, nt, &p);
@@ -349,13 +349,13 @@ static void test_loads(void)
     /* At r_p the prescribed motion holds exactly. */
     wt_radial_hist c;
     hist_alloc(&c, RP, nt);
-    wt_radial_response(s, &lv, 100, t, nt, &c, 1, NULL);
+    wt__radial_response(s, &lv, 100, t, nt, &c, 1, NULL);
     CHECK_REL(c.disp[150], 100.0 * t[150], 1e-12, "u(r_p) = V t exactly");
     CHECK_REL(c.vel[150], 100.0, 1e-12, "du/dt(r_p) = V exactly");
     free(a.disp);
     free(b.disp);
     free(c.disp);
-    wt_radial_free(s);
+    wt__radial_free(s);
 
     /* A slow pressure ramp (10 ms) seen at 5 ms: quasi-static, u -> u_s p(t). */
     s = make(WT_RADIAL_PLANE_STRAIN, WT_INNER_TRACTION, WT_OUTER_FREE, 0, NULL, 0);
@@ -364,9 +364,9 @@ static void test_loads(void)
     wt_radial_load lp = {WT_LOAD_PRESSURE, 2.0, &slow, 0, 0, 0, 0};
     wt_radial_hist q;
     hist_alloc(&q, 3 * RP, 1);
-    wt_radial_response(s, &lp, 50, tk, 1, &q, 1, NULL);
+    wt__radial_response(s, &lp, 50, tk, 1, &q, 1, NULL);
     double us, dus;
-    wt_radial_static(s, 3 * RP, &us, &dus);
+    wt__radial_static(s, 3 * RP, &us, &dus);
     /* the kink at t = 0 leaves a free vibration of relative size 1 / (omega_1 T) = 2.6e-3 */
     CHECK_REL(q.disp[0], us * 2.0 * 0.5, 4e-3, "slow pressure: quasi-static displacement");
     free(q.disp);
@@ -376,9 +376,9 @@ static void test_loads(void)
     lp.history = &trap;
     lp.amplitude = 5.0;
     hist_alloc(&q, RP, nt);
-    wt_radial_response(s, &lp, 10, t, nt, &q, 1, NULL);
+    wt__radial_response(s, &lp, 10, t, nt, &q, 1, NULL);
     double err = 0;
-    for (size_t k = 0; k < nt; k++) err = fmax(err, fabs(q.srr[k] + 5.0 * wt_waves_history_eval(&trap, t[k])));
+    for (size_t k = 0; k < nt; k++) err = fmax(err, fabs(q.srr[k] + 5.0 * wt__waves_history_eval(&trap, t[k])));
     CHECK(err < 1e-12 * 5, "pressure load: sigma_rr(r_p) = -p exactly (%.2g Pa)", err);
     free(q.disp);
 
@@ -388,40 +388,40 @@ static void test_loads(void)
     wt_progress pg;
     wt_progress_init(&pg);
     wt_radial_load bad = {WT_LOAD_RADIAL_DISPLACEMENT, 1, &trap, 0, 0, 0, 0};
-    CHECK_STATUS(wt_radial_response(s, &bad, 10, t, 2, &e1, 1, &pg), WT_EINVAL, "displacement load on a traction model");
+    CHECK_STATUS(wt__radial_response(s, &bad, 10, t, 2, &e1, 1, &pg), WT_EINVAL, "displacement load on a traction model");
     bad.kind = WT_LOAD_SHEAR;
-    CHECK_STATUS(wt_radial_response(s, &bad, 10, t, 2, &e1, 1, NULL), WT_EINVAL, "shear load on a radial model");
-    CHECK_STATUS(wt_radial_solve_modes(s, (size_t)1 << 24), WT_ETOOBIG, "too many modes refused");
+    CHECK_STATUS(wt__radial_response(s, &bad, 10, t, 2, &e1, 1, NULL), WT_EINVAL, "shear load on a radial model");
+    CHECK_STATUS(wt__radial_solve_modes(s, (size_t)1 << 24), WT_ETOOBIG, "too many modes refused");
     atomic_int flag = 1;
     wt_progress_init(&pg);
     pg.cancel = &flag;
-    CHECK_STATUS(wt_radial_response(s, &lp, 64, t, 2, &e1, 1, &pg), WT_ECANCELED, "cancel flag stops the modal sum");
+    CHECK_STATUS(wt__radial_response(s, &lp, 64, t, 2, &e1, 1, &pg), WT_ECANCELED, "cancel flag stops the modal sum");
     free(e1.disp);
-    wt_radial_free(s);
+    wt__radial_free(s);
 
     wt_radial_layer_def badl[2] = {{0.03, E0, RHO, NU}, {0.02, E0, RHO, NU}};
     wt_radial_def dd = {WT_RADIAL_PLANE_STRAIN, WT_INNER_TRACTION, WT_OUTER_FREE, RP, 2, badl, 0};
     wt_radial *x = (wt_radial *)1;
     wt_error er = {0};
-    CHECK(wt_radial_create(&dd, &x, &er) == WT_EINVAL && x == NULL && er.message[0], "decreasing radii refused");
+    CHECK(wt__radial_create(&dd, &x, &er) == WT_EINVAL && x == NULL && er.message[0], "decreasing radii refused");
     badl[1].r_outer = RO;
     badl[1].poisson = 0.5;
     wt_error_clear(&er);
-    CHECK_STATUS(wt_radial_create(&dd, &x, &er), WT_EINVAL, "poisson 0.5 refused");
+    CHECK_STATUS(wt__radial_create(&dd, &x, &er), WT_EINVAL, "poisson 0.5 refused");
     dd.n_layers = 0;
-    CHECK_STATUS(wt_radial_create(&dd, &x, NULL), WT_EINVAL, "no segment refused");
+    CHECK_STATUS(wt__radial_create(&dd, &x, NULL), WT_EINVAL, "no segment refused");
 }
 
 static void test_sls(void)
 {
     double wo = 2 * M_PI * 50e3, ts = 2e-6, te = 1e-6, wr, wi;
-    CHECK_STATUS(wt_sls_omega(wo, ts, te, 0, &wr, &wi), WT_OK, "complex eigenvalue of the standard linear solid");
+    CHECK_STATUS(wt__sls_omega(wo, ts, te, 0, &wr, &wi), WT_OK, "complex eigenvalue of the standard linear solid");
     double complex w = wr + I * wi, beta = (1 + I * w * ts) / (1 + I * w * te);
     CHECK(cabs(w * w - wo * wo * beta) < 1e-12 * wo * wo, "omega^2 = omega_o^2 beta(omega) (Eq. 33)");
     CHECK(wi > 0 && wr > wo, "decaying and stiffened (omega_R %.4g > omega_o %.4g)", wr, wo);
     double ar, ai;
-    wt_sls_omega(wo, 1.001e-6, 1e-6, 0, &wr, &wi);
-    wt_sls_omega(wo, 1.001e-6, 1e-6, 1, &ar, &ai);
+    wt__sls_omega(wo, 1.001e-6, 1e-6, 0, &wr, &wi);
+    wt__sls_omega(wo, 1.001e-6, 1e-6, 1, &ar, &ai);
     CHECK_REL(ar, wr, 1e-6, "weak damping: Eq. (34) omega_R close to the exact root");
     CHECK_REL(ai, wi, 1e-3, "weak damping: Eq. (34) omega_I close to the exact root");
     /* The damped response decays: long after a pulse the displacement has lost most of it. */
@@ -435,8 +435,8 @@ static void test_sls(void)
     wt_radial_hist a, b;
     hist_alloc(&a, 2 * RP, 1);
     hist_alloc(&b, 2 * RP, 1);
-    wt_radial_response(s, &le, 40, t, 1, &a, 1, NULL);
-    wt_radial_response(s, &lv, 40, t, 1, &b, 1, NULL);
+    wt__radial_response(s, &le, 40, t, 1, &a, 1, NULL);
+    wt__radial_response(s, &lv, 40, t, 1, &b, 1, NULL);
     CHECK(fabs(b.disp[0]) < 1e-2 * fabs(a.disp[0]) + 1e-18, "viscoelastic ringing decays (%.3g vs elastic %.3g)", b.disp[0],
           a.disp[0]);
     free(a.disp);
@@ -447,9 +447,9 @@ static void test_sls(void)
     wt_waves_history slow = {3, tq, fq};
     wt_radial_load lx = {WT_LOAD_PRESSURE, 1.0, &slow, 1, 400e-6, 100e-6, WT_SLS_EXACT};
     hist_alloc(&a, 3 * RP, 2);
-    wt_radial_response(s, &lx, 60, tk, 2, &a, 1, NULL);
+    wt__radial_response(s, &lx, 60, tk, 2, &a, 1, NULL);
     double us, dus;
-    wt_radial_static(s, 3 * RP, &us, &dus);
+    wt__radial_static(s, 3 * RP, &us, &dus);
     CHECK_REL(a.disp[1], us, 5e-3, "exact SLS: long after a slow pressure the relaxed static displacement (creep)");
     /* quasi-static creep of the ramp-and-hold: h = (te/ts) p + ((ts - te)/ts^2) int e^(-(t-s)/ts) p(s) ds */
     double T = 0.5e-3, tt0 = 0.6e-3, lam = 1 / 400e-6;
@@ -460,7 +460,7 @@ static void test_sls(void)
           "exact SLS: shortly after the rise the creep function holds u to %.3g of the relaxed value (creep law %.3g)",
           a.disp[0] / us, early / us);
     free(a.disp);
-    wt_radial_free(s);
+    wt__radial_free(s);
     s = make(WT_RADIAL_PLANE_STRAIN, WT_INNER_DISPLACEMENT, WT_OUTER_FREE, 0, NULL, 0);
     size_t nt = 101;
     double t2[101], ts2[] = {0, 50e-6}, fs2[] = {1, 1}, fr2[] = {0, 50e-6};
@@ -470,15 +470,15 @@ static void test_sls(void)
     wt_radial_load lu2 = {WT_LOAD_RADIAL_DISPLACEMENT, 10.0, &rmp, 1, 2e-6, 1e-6, WT_SLS_EXACT};
     hist_alloc(&a, 2 * RP, nt);
     hist_alloc(&b, 2 * RP, nt);
-    wt_radial_response(s, &lv2, 80, t2, nt, &a, 1, NULL);
-    wt_radial_response(s, &lu2, 80, t2, nt, &b, 1, NULL);
+    wt__radial_response(s, &lv2, 80, t2, nt, &a, 1, NULL);
+    wt__radial_response(s, &lu2, 80, t2, nt, &b, 1, NULL);
     double p, d = maxdiff(a.disp, b.disp, nt, &p);
     CHECK(d <= 1e-9 * p, "exact SLS: velocity step = displacement ramp, u (%.2g)", d / p);
     d = maxdiff(a.stt, b.stt, nt, &p);
     CHECK(d <= 1e-8 * p, "exact SLS: velocity step = displacement ramp, sigma_tt (%.2g)", d / p);
     free(a.disp);
     free(b.disp);
-    wt_radial_free(s);
+    wt__radial_free(s);
 }
 
 int main(void)

@@ -84,7 +84,7 @@ static const char *run_case(json_t *doc, double *depth, char end[32])
     wt_error err = {0};
     const char *out = NULL;
     if (wt_case_from_json(doc, &c, &err) == WT_OK && wt_run(c, &res, NULL) == WT_OK &&
-        wt_target_create(&c->target, &t, &err) == WT_OK) {
+        wt__target_create(&c->target, &t, &err) == WT_OK) {
         json_t *pen = json_object_get(wt_result_json(res), "penetration");
         snprintf(outcome, sizeof outcome, "%s", json_string_value(json_object_get(pen, "outcome")));
         if (depth) *depth = json_number_value(json_object_get(pen, "depth_m"));
@@ -92,16 +92,16 @@ static const char *run_case(json_t *doc, double *depth, char end[32])
             json_t *fp = json_object_get(pen, "final_position_m");
             wt_vec3 p = wt_v3(json_number_value(json_array_get(fp, 0)), json_number_value(json_array_get(fp, 1)),
                               json_number_value(json_array_get(fp, 2)));
-            int idx = wt_target_material_index_at(t, p);
+            int idx = wt__target_material_index_at(t, p);
             snprintf(end, 32, "%s", !strcmp(outcome, "no_penetration") ? "pericardium"
-                                    : idx >= 0                          ? wt_target_region_name(t, (size_t)idx)
+                                    : idx >= 0                          ? wt__target_region_name(t, (size_t)idx)
                                                                         : "air");
         }
         out = outcome;
     } else {
         fprintf(stderr, "val_barrier: %s %s\n", err.path, err.message);
     }
-    wt_target_free(t);
+    wt__target_free(t);
     wt_result_free(res);
     wt_case_free(c);
     return out;
@@ -167,13 +167,13 @@ static void skin(vdoc *d)
         v_pred[i] = vp;
         vdoc_printf(d, "| %s | %.1f kg/m2 | %.0f m/s | %.1f m/s | %+.1f %% | %+.1f %% | %.3f J/mm2 | %.3f J/mm2 |\n",
                     r->projectile, sd_x[i], r->v_mps, vp, 100 * e, 100 * el,
-                    0.5 * r->mass_kg * r->v_mps * r->v_mps / area_of(r) * 1e-6, wt_barrier_energy_density(sk, SKIN_H) * 1e-6);
+                    0.5 * r->mass_kg * r->v_mps * r->v_mps / area_of(r) * 1e-6, wt__barrier_energy_density(sk, SKIN_H) * 1e-6);
     }
     double rms = sqrt(se / N_SKIN), rms_loo = sqrt(se_loo / N_SKIN);
     CHECK(rms < 0.12 && fabs(worst) < 0.15, "skin: rms %.1f %%, worst %.1f %% of the perforation velocity", 100 * rms,
           100 * worst);
     CHECK(fabs(worst_loo) < 0.25, "skin: worst leave-one-out error %.1f %%", 100 * worst_loo);
-    double e_mm2 = wt_barrier_energy_density(sk, SKIN_H) * 1e-6;
+    double e_mm2 = wt__barrier_energy_density(sk, SKIN_H) * 1e-6;
     CHECK(e_mm2 > 0.10 && e_mm2 < 0.24, "skin energy density %.3f J/mm2 inside the published 0.10-0.24", e_mm2);
     vdoc_printf(d,
                 "\nrms error %.1f %%, worst %+.1f %% (leave-one-out: rms %.1f %%, worst %+.1f %%). The model's energy "
@@ -294,7 +294,7 @@ static void heart(vdoc *d)
 {
     int full = d->md != NULL, nvar = full ? 3 : 1, nv = full ? NV : 17;
     const wt_material *peri = wt_material_find("pericardium");
-    double A = 0.25 * M_PI * 3e-3 * 3e-3, vb_cyl = wt_barrier_perforation_velocity(peri, 1.5e-3, 7850 * A * 3e-3, A);
+    double A = 0.25 * M_PI * 3e-3 * 3e-3, vb_cyl = wt__barrier_perforation_velocity(peri, 1.5e-3, 7850 * A * 3e-3, A);
     vdoc_printf(d, "## The heart's design point with a barrier pericardium\n\n"
                    "The seed's hydrocode study sized two fragments to come to rest in the blood-filled cavity of the "
                    "left ventricle short of the septum (section 2.1): a 3 mm steel cylinder (L/D 1) at 300 ft/s and a "

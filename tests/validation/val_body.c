@@ -128,9 +128,9 @@ static worksheet from_body(const wt_body *b)
 {
     worksheet w;
     double I[3][3];
-    wt_body_inertia(b, I);
-    wt_vec3 g = wt_body_center_of_mass(b);
-    w.V = wt_body_volume(b);
+    wt__body_inertia(b, I);
+    wt_vec3 g = wt__body_center_of_mass(b);
+    w.V = wt__body_volume(b);
     w.G[0] = g.x;
     w.G[1] = g.y;
     w.G[2] = g.z;
@@ -147,7 +147,7 @@ static worksheet polyhedron(const wt_body *b, int n)
     worksheet w;
     memset(&w, 0, sizeof w);
     wt_mesh *m = NULL;
-    if (wt_body_tessellate(b, n, &m) != WT_OK) return w;
+    if (wt__body_tessellate(b, n, &m) != WT_OK) return w;
     double v, f[3], s[3][3];
     wt_mesh_volume_moments(m, NULL, &v, f, s);
     wt_mesh_free(m);
@@ -183,7 +183,7 @@ static wt_body *cut_body(double D, double L, double lam, double rho, long n_el)
     s.surface_elements = n_el;
     wt_body *b = NULL;
     wt_error e = {0};
-    if (wt_body_create(&s, &b, &e) != WT_OK) fprintf(stderr, "val_body: %s\n", e.message);
+    if (wt__body_create(&s, &b, &e) != WT_OK) fprintf(stderr, "val_body: %s\n", e.message);
     return b;
 }
 
@@ -199,7 +199,7 @@ static wt_body *simple_body(wt_shape shape, double D, double L, double rho, long
     s.short_length = NAN;
     s.surface_elements = n_el;
     wt_body *b = NULL;
-    wt_body_create(&s, &b, NULL);
+    wt__body_create(&s, &b, NULL);
     return b;
 }
 
@@ -207,8 +207,8 @@ static wt_body *simple_body(wt_shape shape, double D, double L, double rho, long
 static void sphere_moments(const wt_body *b, wt_vec3 d, double out[3])
 {
     const wt_surface_element *el;
-    size_t n = wt_body_elements(b, &el);
-    double r = 0.5 * wt_body_get_spec(b)->diameter;
+    size_t n = wt__body_elements(b, &el);
+    double r = 0.5 * wt__body_get_spec(b)->diameter;
     out[0] = out[1] = out[2] = 0;
     for (size_t i = 0; i < n; i++) {
         double c = wt_v3_dot(el[i].n, d);
@@ -245,7 +245,7 @@ static void sphere_study(sphere_row rows[N_COUNTS])
     for (int c = 0; c < N_COUNTS; c++) {
         wt_body *b = simple_body(WT_SHAPE_SPHERE, 0.25 * WT_INCH, 0, 7850, counts[c]);
         const wt_surface_element *el;
-        rows[c].n = b ? wt_body_elements(b, &el) : 0;
+        rows[c].n = b ? wt__body_elements(b, &el) : 0;
         double m[3];
         if (!b) continue;
         sphere_moments(b, wt_v3(1, 0, 0), m);
@@ -257,7 +257,7 @@ static void sphere_study(sphere_row rows[N_COUNTS])
             sphere_moments(b, dirs[i], m);
             for (int k = 0; k < 3; k++) rows[c].worst[k] = fmax(rows[c].worst[k], fabs(m[k] / want[k] - 1));
         }
-        wt_body_free(b);
+        wt__body_free(b);
     }
 }
 
@@ -282,8 +282,8 @@ static double row_mass(const mass_row *m, double rho)
     double lam = m->lam;
     if (m->shape == WT_SHAPE_CUT_CYLINDER && lam == 0) lam = atan((m->L - 8e-3) / m->D); /* short side 8 mm */
     wt_body *b = m->shape == WT_SHAPE_CUT_CYLINDER ? cut_body(m->D, m->L, lam, rho, 200) : simple_body(m->shape, m->D, m->L, rho, 200);
-    double v = b ? wt_body_mass(b) : NAN;
-    wt_body_free(b);
+    double v = b ? wt__body_mass(b) : NAN;
+    wt__body_free(b);
     return v;
 }
 
@@ -332,7 +332,7 @@ static void write_doc(vdoc *d)
             7.0 / 12.0 * M_PI * pow(tan(30 * DEG), 3) + M_PI * tan(30 * DEG) / 4, 100 * (seed_print.Ixx / wb.Ixx - 1),
             100 * (1 - seed_print.Iyy / wb.Iyy), 100 * (1 - seed_print.Izz / wb.Izz), -wb.Ixy);
     /* convergence of the polyhedra */
-    vdoc_printf(d, "Inscribed polyhedra (the divergence theorem of `mesh.c` on `wt_body_tessellate`) converge to the closed "
+    vdoc_printf(d, "Inscribed polyhedra (the divergence theorem of `mesh.c` on `wt__body_tessellate`) converge to the closed "
                "form as 1/n²:\n\n| segments n | relative error of I_xx | I_yy | I_zz | I_xy |\n|---|---|---|---|---|\n");
     for (int n = 32; n <= 1024; n *= 2) {
         worksheet p = polyhedron(b, n);
@@ -349,15 +349,15 @@ static void write_doc(vdoc *d)
             WT_BODY_DEFAULT_ELEMENTS);
     const char *seed_face[] = {"S3", "S4", "S1", "S2"};
     const wt_surface_element *el;
-    wt_body_elements(b, &el);
+    wt__body_elements(b, &el);
     for (int fc = 0; fc < 4; fc++) {
         size_t f0, nf;
-        wt_body_face_elements(b, fc, &f0, &nf);
+        wt__body_face_elements(b, fc, &f0, &nf);
         double s = 0;
         for (size_t i = f0; i < f0 + nf; i++) s += el[i].area;
-        vdoc_printf(d, "| %s (%s) | %zu | %.15g | %.15g |\n", wt_body_face_name(b, fc), seed_face[fc], nf, s, wt_body_face_area(b, fc));
+        vdoc_printf(d, "| %s (%s) | %zu | %.15g | %.15g |\n", wt__body_face_name(b, fc), seed_face[fc], nf, s, wt__body_face_area(b, fc));
     }
-    wt_body_free(b);
+    wt__body_free(b);
     /* 2. masses */
     vdoc_printf(d, "\n### Projectile masses\n\n| projectile | seed | steel 7850 kg/m³ | seed's 8.0 g/cc |\n|---|---|---|---|\n");
     for (size_t i = 0; i < N_MASS; i++)
@@ -426,7 +426,7 @@ static void run_checks(void)
     CHECK_REL(pr.Izz, wb.Izz, 1e-8, "polyhedra, Richardson 512/1024: I_zz");
     CHECK_REL(pr.Ixy, wb.Ixy, 1e-8, "polyhedra, Richardson 512/1024: I_xy");
     CHECK(fabs(p2.Ixx / wb.Ixx - 1) < 0.3 * fabs(p1.Ixx / wb.Ixx - 1), "polyhedra converge (error falls ~4x per doubling)");
-    wt_body_free(b);
+    wt__body_free(b);
     /* masses */
     CHECK_ABS(1e3 * row_mass(&mass_rows[0], 7850), 4.09, 0.005, ".30 wedge in 7850 kg/m3 steel: 4.09 g");
     CHECK_ABS(1e3 * row_mass(&mass_rows[0], 7850), 4.10, 0.02, ".30 wedge within 0.5 %% of the seed's 4.10 g");

@@ -31,7 +31,7 @@ static const wt_material *G20;
 static wt_retard sphere_law(const wt_retard_ref *ref, double D, double m, const wt_material *tgt)
 {
     wt_retard r;
-    wt_retard_scale(ref, G20, m, D, tgt, WT_BETA_BY_VISCOSITY, &r, NULL);
+    wt__retard_scale(ref, G20, m, D, tgt, WT_BETA_BY_VISCOSITY, &r, NULL);
     return r;
 }
 
@@ -70,7 +70,7 @@ static void table7(vdoc *d, const wt_retard_ref *ref, const char *label, double 
         double D = Din * IN, m = row_mass(D, vdoc_num(t, r, "mass_g"));
         wt_retard law = sphere_law(ref, D, m, G20);
         double v = vdoc_num(t, r, "velocity_fps"), meas = vdoc_num(t, r, "depth_in");
-        double model = wt_retard_depth(&law, v * FPS) / IN;
+        double model = wt__retard_depth(&law, v * FPS) / IN;
         acc(&e[k], model, meas);
         vdoc_printf(d, "| %s in | %.0f | %.1f | %.2f | %+.2f |\n", cls[k], v, meas, model, model - meas);
     }
@@ -93,7 +93,7 @@ static void plot_figure4(vdoc *d, const wt_retard_ref *ref, const char *file, co
         wt_retard law = sphere_law(ref, Ds[k] * IN, row_mass(Ds[k] * IN, ms[k]), G20);
         for (int i = 0; i < N; i++) {
             cx[k][i] = 1800.0 * i / (N - 1);
-            cy[k][i] = wt_retard_depth(&law, cx[k][i] * FPS) / IN;
+            cy[k][i] = wt__retard_depth(&law, cx[k][i] * FPS) / IN;
         }
     }
     for (size_t r = 0; r < wt_csv_rows(t); r++) {
@@ -125,18 +125,18 @@ int main(int argc, char **argv)
                     "1/in per unit mass of a 0.25 in steel sphere (8.0 g/cc, m_r = 1.073 g, Table 1) in 20%% "
                     "gelatin. Every number below comes from `tests/validation/val_retard.c`.\n\n");
     /* Seed numbers. */
-    double dep = wt_retard_depth(&REF->coef, 1170 * FPS) / IN;
+    double dep = wt__retard_depth(&REF->coef, 1170 * FPS) / IN;
     wt_retard_ref t1 = *REF;
     t1.coef.beta = 52.427 * FPS / IN;
     double D375 = 0.375 * IN, m375 = M_PI / 6 * pow(D375, 3) * 8000.0;
     wt_retard s375 = sphere_law(&t1, D375, m375, G20);
     wt_retard s375b = sphere_law(REF, D375, m375, G20);
-    double dep375 = wt_retard_depth(&s375b, 810 * FPS) / IN;
+    double dep375 = wt__retard_depth(&s375b, 810 * FPS) / IN;
     wt_small_depth_ref bb = {175 * FPS, 8000.0};
     wt_threshold th, thp, thl;
-    wt_threshold_compute(&REF->coef, 0.25 * IN, 8000.0, &bb, 1.0, &th);
-    wt_threshold_compute(&REF->coef, 0.32 * IN, 1000.0, &bb, 1.0, &thp);
-    wt_threshold_compute(&REF->coef, 0.32 * IN, wt_material_find("polypropylene")->prop[WT_MP_DENSITY], &bb, 1.0, &thl);
+    wt__threshold_compute(&REF->coef, 0.25 * IN, 8000.0, &bb, 1.0, &th);
+    wt__threshold_compute(&REF->coef, 0.32 * IN, 1000.0, &bb, 1.0, &thp);
+    wt__threshold_compute(&REF->coef, 0.32 * IN, wt_material_find("polypropylene")->prop[WT_MP_DENSITY], &bb, 1.0, &thl);
     CHECK_ABS(dep, 6.66, 0.005, "0.25 in sphere at 1170 ft/s: %.3f in (seed 6.66)", dep);
     CHECK_ABS(dep375, 6.17, 0.005, "0.375 in sphere at 810 ft/s: %.3f in (seed 6.17)", dep375);
     CHECK(th.static_limit / FPS >= 142 && th.static_limit / FPS <= 143, "threshold sqrt(d/a) %.1f ft/s (seed 143)",
@@ -228,9 +228,9 @@ int main(int argc, char **argv)
         xs[r] = vdoc_num(t, r, "distance_in");
         vs[r] = vdoc_num(t, r, "velocity_fps");
         double vt, vx;
-        wt_retard_speed_at_time(&law, 1170 * FPS, tcum, &vt);
-        double xm = (wt_retard_depth(&law, 1170 * FPS) - wt_retard_depth(&law, vt)) / IN;
-        wt_retard_speed_at_depth(&law, 1170 * FPS, xs[r] * IN, &vx);
+        wt__retard_speed_at_time(&law, 1170 * FPS, tcum, &vt);
+        double xm = (wt__retard_depth(&law, 1170 * FPS) - wt__retard_depth(&law, vt)) / IN;
+        wt__retard_speed_at_depth(&law, 1170 * FPS, xs[r] * IN, &vx);
         vx /= FPS;
         if (r > 0) {
             acc(&ev, vx, vs[r]);
@@ -240,11 +240,11 @@ int main(int argc, char **argv)
                     r ? 100 * (xm - xs[r]) / xs[r] : 0.0, vs[r], vx);
     }
     double rmsv = sqrt(ev.sum2 / ev.n);
-    double dep104 = wt_retard_depth(&law, 1170 * FPS) / IN;
+    double dep104 = wt__retard_depth(&law, 1170 * FPS) / IN;
     for (int i = 0; i < 100; i++) {
         mx[i] = dep104 * i / 99.0;
         double vm;
-        wt_retard_speed_at_depth(&law, 1170 * FPS, mx[i] * IN, &vm);
+        wt__retard_speed_at_depth(&law, 1170 * FPS, mx[i] * IN, &vm);
         mv[i] = vm / FPS;
     }
     vdoc_printf(&d, "\nDistance against time: largest error %.0f%% of the measured distance. Velocity against "
@@ -254,7 +254,7 @@ int main(int argc, char **argv)
                     "6.3 in, which the law (or any monotone drag law) cannot do from 365 ft/s at 4.47 in (the law "
                     "leaves %.2f in from there): the late frames and the resting depth are not consistent with each "
                     "other under a speed-only retardation.\n",
-                100 * worst_rel, rmsv, ev.n, dep104, wt_retard_depth(&law, 365 * FPS) / IN);
+                100 * worst_rel, rmsv, ev.n, dep104, wt__retard_depth(&law, 365 * FPS) / IN);
     CHECK(worst_rel < 0.20, "Table 2 distance against time within 20%% at every frame (worst %.1f%%)", 100 * worst_rel);
     CHECK_REL(dep104, 6.3, 0.10, "Table 6 run 0506-07 depth %.2f in within 10%% of 6.3 in", dep104);
     vplot_series s2[2] = {{mx, mv, 100, 0, 3, "retardation law"}, {xs, vs, (int)n, 1, 1, "Table 2 (video)"}};
@@ -277,7 +277,7 @@ int main(int argc, char **argv)
         const wt_material *m = wt_material_find(tg);
         wt_retard lw = sphere_law(REF, 0.25 * IN, 1.04e-3, m);
         double v = vdoc_num(t, r, "velocity_fps"), meas = vdoc_num(t, r, "depth_in");
-        double model = wt_retard_depth(&lw, v * FPS) / IN;
+        double model = wt__retard_depth(&lw, v * FPS) / IN;
         acc(&e8[strcmp(tg, "gelatin-10") == 0 ? 0 : 1], model, meas);
         vdoc_printf(&d, "| %s | %s | %.0f | %.1f | %.2f | %+.0f%% |\n", wt_csv_cell(t, r, 0), tg, v, meas, model,
                     100 * (model - meas) / meas);

@@ -310,7 +310,7 @@ static double residual_sd(const double *v_fps, const double *d_in, size_t n)
     double v[64], dd[64], res[64];
     for (size_t i = 0; i < n; i++) v[i] = v_fps[i] * FPS, dd[i] = d_in[i] * IN;
     wt_calib_result cr;
-    if (wt_calib_fit(v, dd, NULL, n, &cr, res, NULL) != WT_OK) return NAN;
+    if (wt__calib_fit(v, dd, NULL, n, &cr, res, NULL) != WT_OK) return NAN;
     double ss = 0;
     for (size_t i = 0; i < n; i++) ss += res[i] * res[i];
     return sqrt(ss / (double)(n - 3));

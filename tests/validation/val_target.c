@@ -33,13 +33,13 @@ static wt_target *build(const char *json)
     json_t *sec = json_loads(json, 0, NULL);
     wt_parser p;
     wt_error err = {0};
-    wt_parser_init(&p, &err);
+    wt__parser_init(&p, &err);
     wt_target_spec spec;
     memset(&spec, 0, sizeof spec);
     wt_target *t = NULL;
-    if (!sec || wt_target_spec_parse(&p, sec, NULL, &spec) != WT_OK || wt_target_create(&spec, &t, &err) != WT_OK)
+    if (!sec || wt__target_spec_parse(&p, sec, NULL, &spec) != WT_OK || wt__target_create(&spec, &t, &err) != WT_OK)
         fprintf(stderr, "val_target: %s\n", err.message);
-    wt_target_spec_clear(&spec);
+    wt__target_spec_clear(&spec);
     json_decref(sec);
     return t;
 }
@@ -49,7 +49,7 @@ static wt_target *build(const char *json)
 /* RMS over seeds of the relative error of every region's Monte Carlo volume (worst region). */
 static double mc_rms(const wt_target *t, wt_vec3 lo, wt_vec3 hi, long n, int seeds, double *worst_sigma)
 {
-    size_t k = wt_target_material_count(t);
+    size_t k = wt__target_material_count(t);
     double vbox = (hi.x - lo.x) * (hi.y - lo.y) * (hi.z - lo.z), worst = 0, wsig = 0;
     double *se = calloc(k, sizeof *se);
     long *hits = calloc(k, sizeof *hits);
@@ -60,16 +60,16 @@ static double mc_rms(const wt_target *t, wt_vec3 lo, wt_vec3 hi, long n, int see
         for (long i = 0; i < n; i++) {
             wt_vec3 p = wt_v3(lo.x + (hi.x - lo.x) * gsl_rng_uniform(r), lo.y + (hi.y - lo.y) * gsl_rng_uniform(r),
                               lo.z + (hi.z - lo.z) * gsl_rng_uniform(r));
-            int idx = wt_target_material_index_at(t, p);
+            int idx = wt__target_material_index_at(t, p);
             if (idx >= 0) hits[idx]++;
         }
         for (size_t j = 0; j < k; j++) {
-            double v = wt_target_region_volume(t, j), e = ((double)hits[j] / (double)n * vbox - v) / v;
+            double v = wt__target_region_volume(t, j), e = ((double)hits[j] / (double)n * vbox - v) / v;
             se[j] += e * e / seeds;
         }
     }
     for (size_t j = 0; j < k; j++) {
-        double pj = wt_target_region_volume(t, j) / vbox, sig = sqrt(pj * (1 - pj) / (double)n) / pj;
+        double pj = wt__target_region_volume(t, j) / vbox, sig = sqrt(pj * (1 - pj) / (double)n) / pj;
         if (sqrt(se[j]) > worst) {
             worst = sqrt(se[j]);
             wsig = sqrt(se[j]) / sig;
@@ -97,12 +97,12 @@ static void volumes(vdoc *d)
         return;
     }
     wt_vec3 lo, hi;
-    wt_target_bounds(lv, &lo, &hi);
+    wt__target_bounds(lv, &lo, &hi);
     wt_vec3 ilo = wt_v3(0.0, -0.045, -0.035), ihi = wt_v3(0.085, 0.03, 0.035);
     vdoc_printf(d, "### Region volumes: closed form against Monte Carlo\n\n"
                    "Uniform points in a box around the target (the ventricle's bounding box; for the inclusions a "
                    "box in the slab around a sphere, a tilted capped cylinder and a rotated ellipsoid), each "
-                   "classified by `wt_target_material_index_at`; the fraction in each region times the box volume "
+                   "classified by `wt__target_material_index_at`; the fraction in each region times the box volume "
                    "against the region's closed-form volume. Worst region's root-mean-square relative error over 8 "
                    "seeds, and that error in units of the binomial standard deviation (about 1 when the closed form "
                    "and the point query agree):\n\n"
@@ -120,8 +120,8 @@ static void volumes(vdoc *d)
     CHECK(slope_lv > -0.65 && slope_lv < -0.35, "ventricle volumes: Monte Carlo error falls as N^%.3f (N^-1/2 expected)", slope_lv);
     CHECK(slope_in > -0.65 && slope_in < -0.35, "inclusion volumes: Monte Carlo error falls as N^%.3f", slope_in);
     CHECK(s_lv[3] < 3 && s_in[3] < 3, "at 10^6 points the worst errors are %.2f and %.2f binomial sigmas", s_lv[3], s_in[3]);
-    wt_target_free(lv);
-    wt_target_free(inc);
+    wt__target_free(lv);
+    wt__target_free(inc);
 }
 
 /* ---- 2. the default ventricle ------------------------------------------------------------- */
@@ -130,7 +130,7 @@ static void defaults(vdoc *d)
 {
     wt_target *t = build("{\"model\": \"left_ventricle\"}");
     if (!t) return;
-    double vc = wt_target_region_volume(t, 2), vm = wt_target_region_volume(t, 1) + wt_target_region_volume(t, 3);
+    double vc = wt__target_region_volume(t, 2), vm = wt__target_region_volume(t, 1) + wt__target_region_volume(t, 3);
     vdoc_printf(d, "### The default left ventricle\n\n"
                    "Three coaxial spheroids cut by the base plane (the idealised ventricle of Land et al., Proc R Soc A "
                    "2015). Long axis along target z, base toward +z; the origin (impact point) on the outer surface of "
@@ -148,7 +148,7 @@ static void defaults(vdoc *d)
                    "| myocardial mass (1081 kg/m3) | %.0f g | 88-224 g men (Lang 2015) |\n\n",
                 vc * 1e6, vm * 1081 * 1e3);
     CHECK(vc * 1e6 > 62 && vc * 1e6 < 150, "default cavity volume %.1f mL in the normal male range", vc * 1e6);
-    wt_target_free(t);
+    wt__target_free(t);
 }
 
 /* ---- 3. the seed's ventricle cases -------------------------------------------------------- */
@@ -178,7 +178,7 @@ static lv_run run_lv(const char *file, double v, double peri, int want_track)
     wt_error err = {0};
     wt_target *t = NULL;
     if (wt_case_from_json(doc, &c, &err) == WT_OK && wt_run(c, &res, NULL) == WT_OK &&
-        wt_target_create(&c->target, &t, &err) == WT_OK) {
+        wt__target_create(&c->target, &t, &err) == WT_OK) {
         json_t *pen = json_object_get(wt_result_json(res), "penetration");
         r.depth = json_number_value(json_object_get(pen, "depth_m"));
         r.vthr = json_number_value(json_object_get(pen, "threshold_velocity_mps"));
@@ -187,8 +187,8 @@ static lv_run run_lv(const char *file, double v, double peri, int want_track)
         json_t *fp = json_object_get(pen, "final_position_m");
         wt_vec3 end = wt_v3(json_number_value(json_array_get(fp, 0)), json_number_value(json_array_get(fp, 1)),
                             json_number_value(json_array_get(fp, 2)));
-        int idx = wt_target_material_index_at(t, end);
-        snprintf(r.region, sizeof r.region, "%s", idx >= 0 ? wt_target_region_name(t, (size_t)idx) : "air");
+        int idx = wt__target_material_index_at(t, end);
+        snprintf(r.region, sizeof r.region, "%s", idx >= 0 ? wt__target_region_name(t, (size_t)idx) : "air");
         if (!strcmp(r.outcome, "no_penetration")) snprintf(r.region, sizeof r.region, "surface");
         json_t *pos = json_object_get(json_object_get(wt_result_json(res), "trajectory"), "position_m");
         if (want_track && pos) {
@@ -204,7 +204,7 @@ static lv_run run_lv(const char *file, double v, double peri, int want_track)
     } else {
         fprintf(stderr, "val_target: %s: %s %s\n", file, err.path, err.message);
     }
-    wt_target_free(t);
+    wt__target_free(t);
     wt_result_free(res);
     wt_case_free(c);
     json_decref(doc);

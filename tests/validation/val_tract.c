@@ -167,7 +167,7 @@ static json_t *fig43(vdoc *d, int full)
 static void entry_station(wt_lattice_params *p)
 {
     const wt_material *g = wt_material_find("gelatin-10");
-    wt_lattice_params_default(p);
+    wt__lattice_params_default(p);
     p->density = g->prop[WT_MP_DENSITY];
     p->modulus = g->prop[WT_MP_E];
     p->poisson = g->prop[WT_MP_POISSON];
@@ -199,7 +199,7 @@ static void lattice_section(vdoc *d, int full)
                    "hysteresis (including torn springs), the dashpots and the absorbing end.\n\n",
                 p.modulus, p.poisson, p.failure_strain, p.density, p.v_wall, p.viscosity);
     double t0 = cpu_now();
-    wt_lattice_run(&p, &r, NULL, &err);
+    wt__lattice_run(&p, &r, NULL, &err);
     double cpu = cpu_now() - t0;
     vdoc_printf(d, "| E_in (J/m) | kinetic | stored | hysteresis | dashpots | radiated | worst error | steps | switches |\n"
                    "|---|---|---|---|---|---|---|---|---|\n"
@@ -209,7 +209,7 @@ static void lattice_section(vdoc *d, int full)
     CHECK(r.energy_error < 1e-6, "entry station: energy identity to %.2g (< 1e-6)", r.energy_error);
     CHECK_REL(r.e_kinetic + r.e_stored + r.e_dissipated, r.e_input, 1e-6, "entry station: final energy balance");
     (void)cpu;
-    wt_lattice_result_clear(&r);
+    wt__lattice_result_clear(&r);
 
     /* masses per chain */
     int Ns_full[] = {8, 12, 24, 48, 96}, Ns_chk[] = {8, 12, 24, 48};
@@ -221,13 +221,13 @@ static void lattice_section(vdoc *d, int full)
         entry_station(&p);
         p.masses = Ns[i];
         t0 = cpu_now();
-        wt_lattice_run(&p, &r, NULL, &err);
+        wt__lattice_run(&p, &r, NULL, &err);
         cpu = cpu_now() - t0;
         rmax[i] = r.r_max;
         rperm[i] = r.r_perm;
         vdoc_printf(d, "| %d | %.5f | %.5f | %.1e | %ld | %.2f |\n", Ns[i], r.r_max * 1e3, r.r_perm * 1e3, r.energy_error,
                     r.steps, cpu);
-        wt_lattice_result_clear(&r);
+        wt__lattice_result_clear(&r);
     }
     double d1 = fabs(rmax[nN - 1] - rmax[nN - 2]), d0 = fabs(rmax[nN - 2] - rmax[nN - 3]);
     CHECK(d1 < d0 && d1 < 1e-2 * rmax[nN - 1], "r_temporary_max converges with masses (last differences %.2g, %.2g m)", d0,
@@ -243,12 +243,12 @@ static void lattice_section(vdoc *d, int full)
     for (int i = 0; i < 5; i++) {
         entry_station(&p);
         p.rtol = tols[i];
-        wt_lattice_run(&p, &r, NULL, &err);
+        wt__lattice_run(&p, &r, NULL, &err);
         rt_t[i] = r.r_max;
         vdoc_printf(d, "| %.0e | %.7f | %.6f | %.1e | %ld |\n", tols[i], r.r_max * 1e3, r.r_perm * 1e3, r.energy_error,
                     r.steps);
         if (i == 2) CHECK(r.energy_error < 1e-6, "default tolerance 1e-8: energy error %.2g", r.energy_error);
-        wt_lattice_result_clear(&r);
+        wt__lattice_result_clear(&r);
     }
     CHECK(fabs(rt_t[2] - rt_t[4]) < 1e-6 * rt_t[4] && fabs(rt_t[3] - rt_t[4]) < fabs(rt_t[1] - rt_t[4]) + 1e-15,
           "r_temporary_max converged in the tolerance (%.3g relative at 1e-8)", fabs(rt_t[2] - rt_t[4]) / rt_t[4]);
@@ -276,10 +276,10 @@ static void lattice_section(vdoc *d, int full)
             if (sens[k].field == 1) p.viscosity = v * 2 * mu * p.r_wall / cs;
             if (sens[k].field == 2) p.r_outer = v * R_SPH;
             if (sens[k].field == 3) p.decay = v;
-            wt_lattice_run(&p, &r, NULL, &err);
+            wt__lattice_run(&p, &r, NULL, &err);
             vdoc_printf(d, "| %s | %g | %.3f | %.4f | %.3f |\n", sens[k].name, v, r.r_max * 1e3, r.r_perm * 1e3, r.t_end);
             if (k == 0) CHECK(r.r_perm < p.r_wall, "phi = %g: permanent radius below the swept radius (%.3f r_0)", v, r.r_perm / p.r_wall);
-            wt_lattice_result_clear(&r);
+            wt__lattice_result_clear(&r);
         }
     /* the velocity field confined to a layer one swept radius thick */
     for (int i = 0; i < 3; i++) {
@@ -289,11 +289,11 @@ static void lattice_section(vdoc *d, int full)
         p.r_outer = fac * R_SPH;
         p.masses = (int)(24 * fac / 20);
         p.layer = R_SPH;
-        wt_lattice_run(&p, &r, NULL, &err);
+        wt__lattice_run(&p, &r, NULL, &err);
         vdoc_printf(d, "| outer radius / r_0, field confined to one r_0 | %g | %.3f | %.4f | %.3f |\n", fac, r.r_max * 1e3,
                     r.r_perm * 1e3, r.t_end);
         if (i == 1) CHECK(r.r_max < 2.2 * R_SPH, "confined field: a small temporary cavity (%.2f r_0)", r.r_max / R_SPH);
-        wt_lattice_result_clear(&r);
+        wt__lattice_result_clear(&r);
     }
     vdoc_printf(d, "\nThe outer radius of the lattice matters most. The wall cannot move without the tissue around "
                    "it (the gelatin is nearly incompressible), so the passage sets up the field v_L R_0 / R through the "
@@ -315,7 +315,7 @@ static void strain_section(vdoc *d, json_t *res)
     double E = 1e5, nu = 0.45, a = 0.003, b = 0.06, p = 50;
     double kk = (1 + nu) * p * a * a / (E * (b * b - a * a));
     double uw = kk * ((1 - 2 * nu) * a + b * b / a), A, B;
-    wt_strain_displacement_coeffs(WT_STRAIN_FREE, a, b, nu, a + uw, &A, &B);
+    wt__strain_displacement_coeffs(WT_STRAIN_FREE, a, b, nu, a + uw, &A, &B);
     vdoc_printf(d, "## Strains (seed section 2.3.4, Figures 44-55)\n\n"
                    "Against Lame's plane-strain thick cylinder (inner radius 3 mm, outer 6 cm free, E = 1e5 Pa, "
                    "nu = 0.45, inner pressure 50 Pa): the module's field driven by the same wall displacement.\n\n"
@@ -324,7 +324,7 @@ static void strain_section(vdoc *d, json_t *res)
     for (int i = 0; i <= 4; i++) {
         double r = a + (b - a) * i / 4.0;
         wt_strain_state st;
-        wt_strain_at(A, B, r, 0, &st);
+        wt__strain_at(A, B, r, 0, &st);
         double et = kk * ((1 - 2 * nu) + b * b / (r * r)), er = kk * ((1 - 2 * nu) - b * b / (r * r));
         worst = fmax(worst, fmax(fabs(st.circumferential - et) / fabs(et), fabs(st.radial - er) / fabs(er)));
         vdoc_printf(d, "| %.1f | %.6e | %.6e | %.6e | %.6e |\n", r * 1e3, st.circumferential, et, st.radial, er);
@@ -378,9 +378,9 @@ static wt_heart_spec *heart_spec(const char *json)
     json_t *sec = json_loads(json, 0, &je), *resd = json_object();
     wt_error err = {0};
     wt_parser p;
-    wt_parser_init(&p, &err);
+    wt__parser_init(&p, &err);
     wt_heart_spec *h = NULL;
-    wt_heart_spec_parse(&p, sec, resd, &h);
+    wt__heart_spec_parse(&p, sec, resd, &h);
     json_decref(sec);
     json_decref(resd);
     return h;
@@ -404,7 +404,7 @@ static void bleeding_section(vdoc *d, int full)
         wt_heart_wall w = {(size_t)n, s, rp, rd, G, mu, 1060};
         double q, amin, qo;
         int open;
-        wt_heart_flow(h, &w, plv, 0, 0, &q, &open, &amin, &qo);
+        wt__heart_flow(h, &w, plv, 0, 0, &q, &open, &amin, &qo);
         e_prev = e_last;
         e_last = fabs(q - exact) / exact;
         vdoc_printf(d, "| %d | %.6f | %.2e |\n", n, q * 1e6, e_last);
@@ -412,7 +412,7 @@ static void bleeding_section(vdoc *d, int full)
     }
     CHECK(e_last < 3e-4 && e_prev / e_last > 3, "compliant tract flow -> closed form, second order (%.2g, ratio %.2f)", e_last,
           e_prev / e_last);
-    wt_heart_spec_free(h);
+    wt__heart_spec_free(h);
 
     /* constructed wall tracts: permanent radius 0.4 mm, torn zone varied */
     vdoc_printf(d, "\nA tract built by hand through 1 cm of myocardium into the cavity (permanent radius 0.4 mm, "
@@ -440,7 +440,7 @@ static void bleeding_section(vdoc *d, int full)
             S->r_damage = myo ? rds[j] : 0;
         }
         wt_bleeding *o = NULL;
-        wt_heart_run(h, &t, tg, &o, NULL);
+        wt__heart_run(h, &t, tg, &o, NULL);
         double of = o ? o->open_fraction : NAN, v = o ? o->volume_lost : NAN, vo = o ? o->volume_lost_always_open : NAN;
         vdoc_printf(d, "| %.1f | %.3f | %.3f | %.3f |\n", rds[j] * 1e3, of, v * 1e6, vo * 1e6);
         if (j == 2) {
@@ -448,7 +448,7 @@ static void bleeding_section(vdoc *d, int full)
                   v * 1e6, vo * 1e6);
             keep = o;
         } else {
-            wt_bleeding_free(o);
+            wt__bleeding_free(o);
         }
         free(t.st);
     }
@@ -466,10 +466,10 @@ static void bleeding_section(vdoc *d, int full)
                               {tt, pl, (int)m, 0, 3, "P_LV / 10 mmHg"}};
         if (tt) vdoc_plot(d, "tract_bleeding.svg", "Bleed flow through a 0.4 mm wound torn to 0.8 mm", "t (s)", "flow (mL/s)", ps, 3);
         free(tt);
-        wt_bleeding_free(keep);
+        wt__bleeding_free(keep);
     }
-    wt_heart_spec_free(h);
-    wt_target_free(tg);
+    wt__heart_spec_free(h);
+    wt__target_free(tg);
 
     /* the left-ventricle target */
     vdoc_printf(d, "\nThrough the left-ventricle target (`\"target\": {\"model\": \"left_ventricle\"}`), a 3 mm steel "

@@ -78,7 +78,7 @@ static wt_body *make_body(int kind, long n_el)
     }
     wt_body *out = NULL;
     wt_error err = {0};
-    if (wt_body_create(&b, &out, &err) != WT_OK) {
+    if (wt__body_create(&b, &out, &err) != WT_OK) {
         fprintf(stderr, "val_traj: body: %s\n", err.message);
         exit(1);
     }
@@ -93,7 +93,7 @@ static wt_target *one_layer(const char *mat)
     ts.layers[0].material = *wt_material_find(mat);
     ts.layers[0].thickness = INFINITY;
     wt_target *t = NULL;
-    wt_target_create(&ts, &t, NULL);
+    wt__target_create(&ts, &t, NULL);
     return t;
 }
 
@@ -103,9 +103,9 @@ static void solve(const shot *s, wt_traj *tr, wt_traj6d_stats *st)
     wt_body *b = make_body(s->wedge, s->n_el);
     wt_target *tg = one_layer(s->target);
     wt_traj_rigid rig;
-    wt_traj_rigid_of_body(b, &rig);
+    wt__traj_rigid_of_body(b, &rig);
     wt_traj_opts o;
-    wt_traj_opts_default(&o);
+    wt__traj_opts_default(&o);
     o.area_law = s->law;
     o.v_eps = s->v_eps;
     o.rtol = s->rtol;
@@ -115,14 +115,14 @@ static void solve(const shot *s, wt_traj *tr, wt_traj6d_stats *st)
     wt_traj_launch l = {wt_v3(0, 0, 0), wt_v3(1, 0, 0), wt_v3(0, 0, 0), s->vfps * FPS, yaw};
     wt_progress pg;
     wt_progress_init(&pg);
-    if (wt_traj6d_solve(&rig, tg, REF, G20, &o, &l, tr, st, &pg) != WT_OK) {
+    if (wt__traj6d_solve(&rig, tg, REF, G20, &o, &l, tr, st, &pg) != WT_OK) {
         fprintf(stderr, "val_traj: solve: %s\n", pg.err.message);
         exit(1);
     }
     tr->key_points = NULL; /* borrowed from the body freed below */
     tr->n_key_points = 0;
-    wt_target_free(tg);
-    wt_body_free(b);
+    wt__target_free(tg);
+    wt__body_free(b);
 }
 
 static double final_angle(const wt_traj *tr)
@@ -160,11 +160,11 @@ static void table(vdoc *d)
                 s.law = (wt_area_law)law;
                 s.samples = 2;
                 wt_traj tr;
-                wt_traj_init(&tr);
+                wt__traj_init(&tr);
                 solve(&s, &tr, NULL);
                 dep[law] = tr.depth / IN;
                 if (law == (int)WT_TRAJ_DEFAULT_AREA_LAW) ang = final_angle(&tr), lat = tr.lateral_deviation / IN;
-                wt_traj_clear(&tr);
+                wt__traj_clear(&tr);
                 double e = (dep[law] - meas) / meas;
                 sum2[pass][law] += e * e;
                 if (fabs(e) > worst[pass][law]) worst[pass][law] = fabs(e);
@@ -194,7 +194,7 @@ static void table(vdoc *d)
     vdoc_printf(d, "| all | %d | %.0f%% | | %.0f%% | |\n\n", n_all, 100 * sqrt(all[0] / n_all), 100 * sqrt(all[1] / n_all));
     int better = all[1] < all[0] ? WT_AREA_SPHERE_CONSISTENT : WT_AREA_SEED;
     vdoc_printf(d, "Over these %d rows the **%s** law fits better (rms relative error %.0f%% against %.0f%%)",
-                n_all, wt_area_law_names[better], 100 * sqrt(all[better] / n_all), 100 * sqrt(all[!better] / n_all));
+                n_all, wt__area_law_names[better], 100 * sqrt(all[better] / n_all), 100 * sqrt(all[!better] / n_all));
     vdoc_printf(d, better == (int)WT_TRAJ_DEFAULT_AREA_LAW ? "; it is the default (`model.area_law`).\n\n"
                                                            : "; the default is the other one (see the note below).\n\n");
     vdoc_printf(d, "The seed law under-resists every non-flat surface (it integrates the reference sphere to alpha + "
@@ -204,7 +204,7 @@ static void table(vdoc *d)
                    "30%% of every measured depth: the sphere-consistent law on all %d rows; the seed law on %s.\n\n",
                 n_all, seed_ok == n_all ? "all of them" : "the cylinders and the two slowest wedges");
     CHECK(better == (int)WT_TRAJ_DEFAULT_AREA_LAW, "the default area law (%s) is the one that fits Tables 6 and 7 better",
-          wt_area_law_names[WT_TRAJ_DEFAULT_AREA_LAW]);
+          wt__area_law_names[WT_TRAJ_DEFAULT_AREA_LAW]);
     (void)dflt_worst;
 
     /* The 0.25 in sphere rows of Table 7: engine against the closed form. */
@@ -219,16 +219,16 @@ static void table(vdoc *d)
         shot s = defaults(2, v);
         s.samples = 2;
         wt_traj tr;
-        wt_traj_init(&tr);
+        wt__traj_init(&tr);
         solve(&s, &tr, NULL);
         wt_retard law;
-        wt_retard_scale(REF, G20, 1.04e-3, 0.25 * IN, G20, WT_BETA_BY_VISCOSITY, &law, NULL);
-        double d1 = wt_retard_depth(&law, v * FPS) / IN, d6 = tr.depth / IN;
+        wt__retard_scale(REF, G20, 1.04e-3, 0.25 * IN, G20, WT_BETA_BY_VISCOSITY, &law, NULL);
+        double d1 = wt__retard_depth(&law, v * FPS) / IN, d6 = tr.depth / IN;
         if (d1 > 5 && fabs(d6 / d1 - 1) > worst_s) worst_s = fabs(d6 / d1 - 1);
         if (fabs(d6 - d1) > worst_abs) worst_abs = fabs(d6 - d1);
         vdoc_printf(d, "| %.0f | %.1f | %.3f | %.3f | %+.2f%% |\n", v, vdoc_num(t7, r, "depth_in"), d1, d6,
                     100 * (d6 / d1 - 1));
-        wt_traj_clear(&tr);
+        wt__traj_clear(&tr);
     }
     CHECK(worst_s < 0.01, "6-DOF 0.25 in sphere within 1%% of the closed-form depth on the Table 7 rows deeper than 5 in "
                           "(worst %.2f%%)", 100 * worst_s);
@@ -258,7 +258,7 @@ static void orientation(vdoc *d)
         shot s = defaults(1, rows[i].v);
         s.target = rows[i].mat;
         wt_traj tr;
-        wt_traj_init(&tr);
+        wt__traj_init(&tr);
         solve(&s, &tr, NULL);
         double ang = final_angle(&tr);
         vdoc_printf(d, "| %s | %.0f | %.2f | %.0f | %.0f | %.2f |\n", rows[i].mat, rows[i].v, tr.depth / IN, ang,
@@ -266,7 +266,7 @@ static void orientation(vdoc *d)
         if (i == 0)
             CHECK(ang > 90, "wedge at 710 ft/s in 20%% gelatin ends base forward (axis at %.0f deg; seed Figure 60: 180)",
                   ang);
-        wt_traj_clear(&tr);
+        wt__traj_clear(&tr);
     }
     /* Rotation against depth at 1400 ft/s, Q2-13 (Figure 63), for both area laws. */
     double xs[2][400], ys[2][400];
@@ -277,7 +277,7 @@ static void orientation(vdoc *d)
         s.law = (wt_area_law)law;
         s.samples = 400;
         wt_traj tr;
-        wt_traj_init(&tr);
+        wt__traj_init(&tr);
         solve(&s, &tr, NULL);
         double prev = 0, turns = 0;
         for (size_t i = 0; i < tr.n && ns[law] < 400; i++) {
@@ -294,7 +294,7 @@ static void orientation(vdoc *d)
             ns[law]++;
         }
         last[law] = ns[law] ? ys[law][ns[law] - 1] : 0;
-        wt_traj_clear(&tr);
+        wt__traj_clear(&tr);
     }
     vdoc_printf(d, "\nRotation of the wedge against the depth of its centre of mass at 1400 ft/s in 20%% gelatin (run "
                    "Q2-13, seed Figure 63, whose curve is not transcribed here), as the signed rotation in the plane "
@@ -310,16 +310,16 @@ static void orientation(vdoc *d)
     shot s6 = defaults(1, 1000), s3 = s6;
     s3.dof = 3;
     wt_traj a, b;
-    wt_traj_init(&a);
-    wt_traj_init(&b);
+    wt__traj_init(&a);
+    wt__traj_init(&b);
     solve(&s6, &a, NULL);
     solve(&s3, &b, NULL);
     vdoc_printf(d, "\n3-DOF planar model (Eq. 2-2) against 6 DOF, wedge at 1000 ft/s: depth %.4f / %.4f in, final "
                    "axis angle %.1f / %.1f deg (the wedge's motion is planar: its cut is symmetric about z = 0).\n\n",
                 b.depth / IN, a.depth / IN, final_angle(&b), final_angle(&a));
     CHECK_REL(b.depth, a.depth, 1e-4, "wedge at 1000 ft/s: 3-DOF depth = 6-DOF depth (%.4f in)", a.depth / IN);
-    wt_traj_clear(&a);
-    wt_traj_clear(&b);
+    wt__traj_clear(&a);
+    wt__traj_clear(&b);
 }
 
 /* 3. Sensitivities and convergence. */
@@ -336,8 +336,8 @@ static void numerics(vdoc *d)
         w.samples = c.samples = 2;
         wt_traj a, b;
         wt_traj6d_stats st;
-        wt_traj_init(&a);
-        wt_traj_init(&b);
+        wt__traj_init(&a);
+        wt__traj_init(&b);
         solve(&w, &a, &st);
         solve(&c, &b, NULL);
         vdoc_printf(d, "| %.1f | %.3f | %.0f | %.3f | %.3f | %ld |\n", ve[i], a.depth / IN, final_angle(&a), b.depth / IN,
@@ -345,8 +345,8 @@ static void numerics(vdoc *d)
         if (ve[i] == 1.0) dref = a.depth;
         if (ve[i] == 0.3)
             CHECK(fabs(a.depth / dref - 1) < 0.05 || dref == 0, "v_eps 0.3 vs 1 m/s: wedge depth within 5%%");
-        wt_traj_clear(&a);
-        wt_traj_clear(&b);
+        wt__traj_clear(&a);
+        wt__traj_clear(&b);
     }
     vdoc_printf(d, "\n### Convergence with the element count and the tolerance (wedge, 1000 ft/s, 20%% gelatin)\n\n"
                    "| elements | rtol | depth (in) | final angle (deg) | largest yaw (deg) | steps | rejected | RHS | |q| drift |\n"
@@ -359,12 +359,12 @@ static void numerics(vdoc *d)
         w.samples = 2;
         wt_traj a;
         wt_traj6d_stats st;
-        wt_traj_init(&a);
+        wt__traj_init(&a);
         solve(&w, &a, &st);
         dep[i] = a.depth / IN;
         vdoc_printf(d, "| %ld | 1e-8 | %.4f | %.1f | %.1f | %ld | %ld | %ld | %.1e |\n", ne[i], dep[i], final_angle(&a),
                     a.max_yaw / DEG, st.steps, st.rejected, st.rhs_evals, st.quat_drift);
-        wt_traj_clear(&a);
+        wt__traj_clear(&a);
     }
     CHECK(fabs(dep[2] / dep[5] - 1) < 0.02, "wedge depth at 2000 elements within 2%% of 16000 (%.4f / %.4f in)", dep[2],
           dep[5]);
@@ -375,13 +375,13 @@ static void numerics(vdoc *d)
         w.samples = 2;
         wt_traj a;
         wt_traj6d_stats st;
-        wt_traj_init(&a);
+        wt__traj_init(&a);
         solve(&w, &a, &st);
         vdoc_printf(d, "| 2000 | %.0e | %.4f | %.1f | %.1f | %ld | %ld | %ld | %.1e |\n", rt[i], a.depth / IN,
                     final_angle(&a), a.max_yaw / DEG, st.steps, st.rejected, st.rhs_evals, st.quat_drift);
         if (rt[i] == 1e-10)
             CHECK_REL(a.depth / IN, dep[2], 1e-4, "wedge depth at rtol 1e-10 = rtol 1e-8 to 1e-4 (%.5f in)", a.depth / IN);
-        wt_traj_clear(&a);
+        wt__traj_clear(&a);
     }
     vdoc_printf(d, "\n");
 }
@@ -404,24 +404,24 @@ static void interface(vdoc *d)
         ts.layers[1].material = *wt_material_find(pairs[k][1]);
         ts.layers[1].thickness = INFINITY;
         wt_target *tg = NULL;
-        wt_target_create(&ts, &tg, NULL);
+        wt__target_create(&ts, &tg, NULL);
         wt_body *b = make_body(2, 2000);
         wt_traj_rigid rig;
-        wt_traj_rigid_of_body(b, &rig);
+        wt__traj_rigid_of_body(b, &rig);
         wt_traj_opts o;
-        wt_traj_opts_default(&o);
+        wt__traj_opts_default(&o);
         wt_traj_launch l = {wt_v3(2 * IN, 0, 0), wt_v3(0, 1, 0), wt_v3(0, 0, 0), 650 * FPS, 0};
         wt_traj tr;
-        wt_traj_init(&tr);
-        wt_status s = wt_traj6d_solve(&rig, tg, REF, G20, &o, &l, &tr, NULL, NULL);
+        wt__traj_init(&tr);
+        wt_status s = wt__traj6d_solve(&rig, tg, REF, G20, &o, &l, &tr, NULL, NULL);
         double dx = s == WT_OK ? (tr.s[tr.n - 1].x.x - 2 * IN) / IN : NAN;
         int away = k == 0 ? dx > 0 : dx < 0;
         vdoc_printf(d, "| %s | %s | %.2f | %+.3f | %s |\n", pairs[k][0], pairs[k][1], tr.depth / IN, dx, away ? "yes" : "no");
         CHECK(s == WT_OK && away, "sphere along the %s / %s interface deflects away from gelatin-20 (%+.3f in)",
               pairs[k][0], pairs[k][1], dx);
-        wt_traj_clear(&tr);
-        wt_body_free(b);
-        wt_target_free(tg);
+        wt__traj_clear(&tr);
+        wt__body_free(b);
+        wt__target_free(tg);
     }
     vdoc_printf(d, "\n");
 }

@@ -40,7 +40,7 @@ int main(int argc, char **argv)
     vdoc d;
     if (vdoc_open(&d, argc, argv, "waves_acoustic")) return 2;
     wt_acoustic_spec s;
-    wt_acoustic_spec_default(&s);
+    wt__acoustic_spec_default(&s);
     double rp = s.r_p, h = s.h, r[NST], z[NST], t[NT];
     for (int k = 0; k < NST; k++) {
         r[k] = (k % 3 == 0 ? 0.0 : k % 3 == 1 ? 0.5 : 0.9) * rp;
@@ -58,15 +58,15 @@ int main(int argc, char **argv)
     s.n_r = 60;
     s.n_z = 150;
     double t0 = now();
-    wt_acoustic_modal(&s, &hp, NST, r, z, NT, t, pm, NULL);
+    wt__acoustic_modal(&s, &hp, NST, r, z, NT, t, pm, NULL);
     double t_modal = now() - t0;
     s.n_r = 100, s.n_z = 50;
     t0 = now();
-    wt_acoustic_fd(&s, &hp, NST, r, z, NT, t, f1, NULL, NULL);
+    wt__acoustic_fd(&s, &hp, NST, r, z, NT, t, f1, NULL, NULL);
     double t_fd1 = now() - t0;
     s.n_r = 200, s.n_z = 100;
     t0 = now();
-    wt_acoustic_fd(&s, &hp, NST, r, z, NT, t, f2, NULL, NULL);
+    wt__acoustic_fd(&s, &hp, NST, r, z, NT, t, f2, NULL, NULL);
     double t_fd2 = now() - t0;
     for (int k = 0; k < NST; k++) {
         double e1 = herr(pm, f1, k), e2 = herr(pm, f2, k);
@@ -76,11 +76,11 @@ int main(int argc, char **argv)
     s.kind = WT_AC_ACCEL;
     s.n_r = 60, s.n_z = 300, s.n_rings = 12, s.dt = 2e-8;
     t0 = now();
-    wt_acoustic_modal(&s, &ha, NST, r, z, NT, t, am, NULL);
+    wt__acoustic_modal(&s, &ha, NST, r, z, NT, t, am, NULL);
     double t_am = now() - t0;
     s.n_r = 200, s.n_z = 100;
     t0 = now();
-    wt_acoustic_fd(&s, &ha, NST, r, z, NT, t, af, NULL, NULL);
+    wt__acoustic_fd(&s, &ha, NST, r, z, NT, t, af, NULL, NULL);
     double t_af = now() - t0;
     for (int k = 0; k < NST; k++) {
         double e = herr(am, af, k);
@@ -88,10 +88,10 @@ int main(int argc, char **argv)
     }
     /* eigenfrequencies: acoustic vs elastic */
     double E = 3.1e8, nu = 0.48, rho = 930, cs = sqrt(E / (2 * (1 + nu)) / rho);
-    wt_acoustic_spec_default(&s);
+    wt__acoustic_spec_default(&s);
     s.n_r = 6, s.n_z = 3;
     double fa_[18];
-    wt_acoustic_freqs(&s, fa_);
+    wt__acoustic_freqs(&s, fa_);
     double fac_sorted[18];
     memcpy(fac_sorted, fa_, sizeof fa_);
     for (int i = 0; i < 18; i++)
@@ -103,10 +103,10 @@ int main(int argc, char **argv)
             }
     wt_fe2d_spec es = {.geom = WT_FE_AXI, .a0 = 0, .a1 = s.r_d, .b0 = 0, .b1 = s.h, .na = 16, .nb = 8, .grade = 1, .E = E, .nu = nu, .rho = rho,
                     .fix_all_b1 = 1, .fix_u_a0 = 1};
-    wt_fe2d *fe = wt_fe2d_create(&es);
+    wt_fe2d *fe = wt__fe2d_create(&es);
     double fel[8];
-    int st = wt_fe2d_eigen(fe, 8, fel);
-    wt_fe2d_free(fe);
+    int st = wt__fe2d_eigen(fe, 8, fel);
+    wt__fe2d_free(fe);
     double ratio = fac_sorted[0] / fel[0];
     CHECK(st == 0, "elastic disk eigenproblem solved");
     CHECK(ratio > 3.0 && ratio < 6.0, "acoustic fundamental %.0f Hz / elastic fundamental %.0f Hz = %.2f, near c_b/c_s = %.2f", fac_sorted[0], fel[0], ratio, s.c_b / cs);

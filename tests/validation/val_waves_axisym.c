@@ -60,7 +60,7 @@ typedef struct hset {
 
 static void hset_free(hset *h)
 {
-    wt_axisym_result_free(h->mr);
+    wt__axisym_result_free(h->mr);
     fe_axi_result_free(h->fr);
     memset(h, 0, sizeof *h);
 }
@@ -141,7 +141,7 @@ static hset run_modal_v(const load *L, int M, int J, int rings, const variant *v
     wt_progress pg;
     wt_progress_init(&pg);
     double t0 = now();
-    if (wt_axisym_solve(&s, &h.mr, &pg) != WT_OK) {
+    if (wt__axisym_solve(&s, &h.mr, &pg) != WT_OK) {
         fprintf(stderr, "modal solve failed: %s\n", pg.err.message);
         exit(1);
     }
@@ -212,7 +212,7 @@ static void section_roots(vdoc *d)
     for (int i = 0; i < nm; i++) {
         int m = ms[i];
         double k = m * M_PI / G.length, om[32], fe1[64], fe2[64];
-        if (wt_axisym_roots(&G, k, J + 1, 0, om, NULL, NULL) != WT_OK) exit(1);
+        if (wt__axisym_roots(&G, k, J + 1, 0, om, NULL, NULL) != WT_OK) exit(1);
         fe_axi_radial_eigen(G.r_inner, G.r_outer, G.E, G.nu, G.density, k, 32, 64, fe1);
         fe_axi_radial_eigen(G.r_inner, G.r_outer, G.E, G.nu, G.density, k, 64, 64, fe2);
         double w = 0;
@@ -244,7 +244,7 @@ static void section_roots(vdoc *d)
     const int ms_f[] = {1, 13, 40};
     for (int i = 0; i < 3; i++) {
         double k = ms_f[i] * M_PI / G.length, om[32], fe1[64], fe2[64];
-        if (wt_axisym_roots(&gf, k, J + 1, 0, om, NULL, NULL) != WT_OK) exit(1);
+        if (wt__axisym_roots(&gf, k, J + 1, 0, om, NULL, NULL) != WT_OK) exit(1);
         fe_axi_radial_eigen_bc(G.r_inner, G.r_outer, G.E, G.nu, G.density, k, 32, 64, 1, fe1);
         fe_axi_radial_eigen_bc(G.r_inner, G.r_outer, G.E, G.nu, G.density, k, 64, 64, 1, fe2);
         double w = 0;
@@ -286,8 +286,8 @@ static void static_prescribed(const wt_axisym_geom *g, wt_axisym_problem pb, dou
     }
     for (int m = 1; m <= M; m++) {
         double kz = m * M_PI / g->length, coef[4], f[6];
-        wt_axisym_static_coef(g, kz, pb, coef);
-        wt_axisym_static_radial(g, kz, coef, g->r_inner, f);
+        wt__axisym_static_coef(g, kz, pb, coef);
+        wt__axisym_static_radial(g, kz, coef, g->r_inner, f);
         double dr = pb == WT_AXISYM_RADIAL ? f[0] : -f[1];
         for (int k = 0; k < n; k++) {
             double fk = 2 * (cos(kz * z1[k]) - cos(kz * z2[k])) / (kz * g->length);
@@ -394,7 +394,7 @@ static void section_statics(vdoc *d)
     double P[64];
     static_prescribed(&gl, 1, 10 * IN, 30 * IN, nlong, Mlong, P);
     double plateau = -mid_value(P, nlong); /* sigma_rr = -P for a unit u */
-    double ps = wt_axisym_lame_srr(&G, 1.0, 0), gps = wt_axisym_lame_srr(&G, 1.0, 1);
+    double ps = wt__axisym_lame_srr(&G, 1.0, 0), gps = wt__axisym_lame_srr(&G, 1.0, 1);
     CHECK_REL(plateau, gps, 2e-3, "B: long footprint plateau sigma_rr/u = %.6g Pa/m = zero-axial-force Lame %.6g", plateau,
               gps);
     CHECK(fabs(plateau - ps) > fabs(plateau - gps), "B: closer to generalized than to plane strain (%.6g)", ps);
@@ -530,7 +530,7 @@ static hset run_modal_cc(const load *L, int M, int J, int rings, int centre)
     double t0 = now();
     wt_progress pg;
     wt_progress_init(&pg);
-    if (wt_axisym_solve(&s, &h.mr, &pg) != WT_OK) {
+    if (wt__axisym_solve(&s, &h.mr, &pg) != WT_OK) {
         fprintf(stderr, "modal solve failed: %s\n", pg.err.message);
         exit(1);
     }
@@ -727,7 +727,7 @@ static void section_falloff(vdoc *d)
             s.st_r = L.sr;
             s.st_z = L.sz;
             memset(&h, 0, sizeof h);
-            if (wt_axisym_solve(&s, &h.mr, NULL) != WT_OK) exit(1);
+            if (wt__axisym_solve(&s, &h.mr, NULL) != WT_OK) exit(1);
             h.nt = h.mr->n_t;
             h.ns = 3;
             const double *q[6] = {h.mr->u, h.mr->w, h.mr->srr, h.mr->stt, h.mr->szz, h.mr->trz};
@@ -746,7 +746,7 @@ static void section_falloff(vdoc *d)
                     pk[s] = fmax(pk[s], fabs(v));
                 }
             }
-            b[q] = wt_axisym_falloff_exponent(3, r, pk);
+            b[q] = wt__axisym_falloff_exponent(3, r, pk);
         }
         static const char *names[] = {"3-D, pressure trapezoid, footprint 1 in", "3-D, prescribed velocity (seed Fig. 4)",
                                       "long footprint (plane-strain limit), pressure"};
@@ -810,11 +810,11 @@ static void section_coupling(vdoc *d)
         s.map_nz = 5 * cfg[i][2] / 3;
         wt_axisym_result *r = NULL;
         double t0 = now();
-        if (wt_axisym_solve(&s, &r, NULL) != WT_OK) exit(1);
+        if (wt__axisym_solve(&s, &r, NULL) != WT_OK) exit(1);
         double secs = now() - t0;
         size_t nfit = 0;
         while (nfit < (size_t)r->map_nr && r->map_r[nfit] <= 4 * g.r_inner) nfit++;
-        double b = wt_axisym_falloff_exponent(nfit, r->map_r, r->peak_p_vs_r);
+        double b = wt__axisym_falloff_exponent(nfit, r->map_r, r->peak_p_vs_r);
         vols[i] = r->volume_above;
         vdoc_printf(d, "| %d x %d | %d x %d | %.2f | %.0f | %.3f | %.2f |\n", s.n_axial, s.n_radial, s.map_nr, s.map_nz,
                     r->volume_above * 1e6, r->peak_p_vs_r[0] / 1e5, b, secs);
@@ -828,11 +828,11 @@ static void section_coupling(vdoc *d)
             vdoc_plot(d, "waves-axisym-coupling.svg", "Peak pressure against distance, 0.25 in sphere at 330 ft/s",
                       "r / r_p", "log10 (peak pressure / 1 bar)", sr, 1);
         }
-        wt_axisym_result_free(r);
+        wt__axisym_result_free(r);
     }
     /* causality: nothing beyond the dilatational front c_d T around the tract [0, V T] */
     wt_axisym_lame Lm;
-    wt_axisym_lame_of(&g, &Lm, NULL);
+    wt__axisym_lame_of(&g, &Lm, NULL);
     double front = Lm.cd * T, rc = fmin(g.r_outer, g.r_inner + front), zc = fmin(g.length, V * T + front);
     double v_causal = M_PI * (rc * rc - g.r_inner * g.r_inner) * zc;
     int ok = 1;
@@ -873,7 +873,7 @@ static void section_viscoelastic(vdoc *d)
     double wr, wi;
     static double pt[1001], pm[1001], pf[1001], pe[1001], pd[1001]; /* the plot (--doc) */
     size_t np = 0;
-    wt_sls_omega(2 * M_PI * 20e3, ts, te, 0, &wr, &wi);
+    wt__sls_omega(2 * M_PI * 20e3, ts, te, 0, &wr, &wi);
     vdoc_printf(d, "### H. Viscoelastic tissue (appendix K section 2b) and a fixed outer surface against finite elements\n\n"
                    "The standard linear solid sigma (1 + tau_e d/dt) = E (1 + tau_s d/dt) eps on the whole elastic tensor "
                    "(nu fixed, E the relaxed modulus), tau_s = %.0f us, tau_e = %.0f us (a 20 kHz mode decays with "

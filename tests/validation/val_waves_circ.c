@@ -40,7 +40,7 @@ static double now(void)
 static wt_circ *galerkin(int nr, int nh, int keep_m1, int enrich, double *secs)
 {
     wt_circ_spec s;
-    wt_circ_spec_default(&s);
+    wt__circ_spec_default(&s);
     s.n_cos = 1;
     s.cos_order[0] = 2;
     s.cos_coef[0] = 0.5;
@@ -50,7 +50,7 @@ static wt_circ *galerkin(int nr, int nh, int keep_m1, int enrich, double *secs)
     s.enrich = enrich;
     wt_circ *c = NULL;
     double t0 = now();
-    if (wt_circ_create(&s, &c, NULL, NULL)) return NULL;
+    if (wt__circ_create(&s, &c, NULL, NULL)) return NULL;
     if (secs) *secs = now() - t0;
     return c;
 }
@@ -59,21 +59,21 @@ static wt_fe2d *fe_model(int na, int nb, double grade)
 {
     wt_fe2d_spec fs = {.geom = WT_FE_POLAR, .a0 = RP, .a1 = RO, .b0 = 0, .b1 = M_PI / 2, .na = na, .nb = nb, .grade = grade,
                     .E = EE, .nu = NU, .rho = RHO, .ncos = 1, .order = {2}, .coef = {0.5}, .fix_v_b0 = 1, .fix_v_b1 = 1};
-    return wt_fe2d_create(&fs);
+    return wt__fe2d_create(&fs);
 }
 
 /* FE static bore fields at the three angles: st[k][7] */
 static void fe_static(int na, int nb, double grade, double st[3][7])
 {
     wt_fe2d *f = fe_model(na, nb, grade);
-    int n = wt_fe2d_ndof(f), nna, nnb;
+    int n = wt__fe2d_ndof(f), nna, nnb;
     double *F = calloc(n, sizeof(double)), *u = calloc(n, sizeof(double));
-    wt_fe2d_pressure_a0(f, 1.0, F);
-    wt_fe2d_static(f, F, u);
-    wt_fe2d_nodes(f, &nna, &nnb);
-    for (int k = 0; k < 3; k++) wt_fe2d_fields(f, u, 0, k * (nnb - 1) / 2, 1.0, st[k]);
+    wt__fe2d_pressure_a0(f, 1.0, F);
+    wt__fe2d_static(f, F, u);
+    wt__fe2d_nodes(f, &nna, &nnb);
+    for (int k = 0; k < 3; k++) wt__fe2d_fields(f, u, 0, k * (nnb - 1) / 2, 1.0, st[k]);
     free(F), free(u);
-    wt_fe2d_free(f);
+    wt__fe2d_free(f);
 }
 
 /* FE transient bore histories out[(k * 7 + m) * NT + i]; returns seconds */
@@ -81,14 +81,14 @@ static double fe_transient(int na, int nb, double grade, double *out)
 {
     double t0 = now();
     wt_fe2d *f = fe_model(na, nb, grade);
-    int n = wt_fe2d_ndof(f), nna, nnb;
+    int n = wt__fe2d_ndof(f), nna, nnb;
     double *F = calloc(n, sizeof(double));
-    wt_fe2d_pressure_a0(f, 1.0, F);
-    wt_fe2d_nodes(f, &nna, &nnb);
+    wt__fe2d_pressure_a0(f, 1.0, F);
+    wt__fe2d_nodes(f, &nna, &nnb);
     int ia[3] = {0, 0, 0}, ib[3] = {0, (nnb - 1) / 2, nnb - 1};
-    wt_fe2d_transient(f, F, 1.0, 4, TH, FH, 3, ia, ib, NT, T, 0.8, out);
+    wt__fe2d_transient(f, F, 1.0, 4, TH, FH, 3, ia, ib, NT, T, 0.8, out);
     free(F);
-    wt_fe2d_free(f);
+    wt__fe2d_free(f);
     return now() - t0;
 }
 
@@ -106,7 +106,7 @@ static double product_fe_transient(double *out)
     s.load.history = (wt_waves_history){4, (double *)TH, (double *)FH};
     s.n_stations = 3, s.stations = st;
     double t0 = now();
-    wt_circ_fe_histories(&s, 40, 16, T, NT, out, NULL, NULL);
+    wt__circ_fe_histories(&s, 40, 16, T, NT, out, NULL, NULL);
     return now() - t0;
 }
 
@@ -116,7 +116,7 @@ static void gal_transient(const wt_circ *c, double *out)
     for (int k = 0; k < 3; k++) {
         double *o[WT_CIRC_NF];
         for (int m = 0; m < WT_CIRC_NF; m++) o[m] = out + ((size_t)k * 7 + m) * NT;
-        wt_circ_history(c, &h, RP, THETA[k], T, NT, o);
+        wt__circ_history(c, &h, RP, THETA[k], T, NT, o);
     }
 }
 
@@ -200,8 +200,8 @@ int main(int argc, char **argv)
     wt_circ *cg = galerkin(60, 5, 1, 1, NULL), *cs = galerkin(60, 5, 0, 0, NULL);
     double gs[3][WT_CIRC_NF], ss[3][WT_CIRC_NF];
     for (int k = 0; k < 3; k++) {
-        wt_circ_static(cg, RP, THETA[k], gs[k]);
-        wt_circ_static(cs, RP, THETA[k], ss[k]);
+        wt__circ_static(cg, RP, THETA[k], gs[k]);
+        wt__circ_static(cs, RP, THETA[k], ss[k]);
         CHECK_REL(fe2[k][0], fe[k][0], 1e-3, "FE static u(r_p, %.0f deg) mesh-converged (40x16 vs 80x32)", THETA[k] * 180 / M_PI);
         CHECK_REL(gs[k][0], fe[k][0], 0.03, "static u(r_p, %.0f deg): Galerkin %.4e vs FE %.4e within 3%%", THETA[k] * 180 / M_PI, gs[k][0], fe[k][0]);
         CHECK_ABS(gs[k][6], fe[k][6], 0.10 * fabs(fe[0][6]), "static sigma_tt(r_p, %.0f deg): Galerkin %.3f vs FE %.3f p0 within 10%%", THETA[k] * 180 / M_PI, gs[k][6], fe[k][6]);
@@ -211,7 +211,7 @@ int main(int argc, char **argv)
     CHECK(fabs(ss[0][0] - fe[0][0]) > 3 * fabs(gs[0][0] - fe[0][0]), "dropping the m = 1, n >= 2 functions (seed set) worsens u(r_p, 0): %.1f%% vs %.1f%%",
           100 * fabs(ss[0][0] / fe[0][0] - 1), 100 * fabs(gs[0][0] / fe[0][0] - 1));
     int nc;
-    const double *fcg = wt_circ_coupled_freqs(cg, &nc);
+    const double *fcg = wt__circ_coupled_freqs(cg, &nc);
     CHECK(fcg[0] > 1.4e3 && fcg[0] < 1.65e3, "coupled fundamental %.0f Hz (seed: 2.6 kHz; homogeneous n = 2 mode: 1.60 kHz)", fcg[0]);
 
     /* --- transient */
@@ -242,10 +242,10 @@ int main(int argc, char **argv)
     /* --- mixed boundary conditions vs 1-D FE (homogeneous, prescribed velocity 10 m/s, release 23 us),
      * on the axisymmetric modes of the plane-strain solver (waves_plane.c) */
     wt_circ_spec sh;
-    wt_circ_spec_default(&sh);
+    wt__circ_spec_default(&sh);
     sh.n_radial = 200;
     wt_circ *chom = NULL;
-    wt_circ_create(&sh, &chom, NULL, NULL);
+    wt__circ_create(&sh, &chom, NULL, NULL);
     double tv[3] = {0, 1e-6, 200e-6}, fv[3] = {0, 10.0, 10.0};
     wt_waves_history vel = {3, tv, fv};
     int ntm = 61;
@@ -255,11 +255,11 @@ int main(int argc, char **argv)
     wt_radial_layer_def lay = {RO, EE, RHO, NU};
     wt_radial_def rd = {WT_RADIAL_PLANE_STRAIN, WT_INNER_TRACTION, WT_OUTER_FREE, RP, 1, &lay, 0.0};
     wt_radial *rad = NULL;
-    wt_radial_create(&rd, &rad, NULL);
+    wt__radial_create(&rd, &rad, NULL);
     wt_radial_load vl = {WT_LOAD_RADIAL_VELOCITY, 1.0, &vel, 0, 0, 0, WT_SLS_EXACT};
     wt_radial_hist mh[2] = {{rst, um, NULL, sm, NULL, NULL, NULL}, {RP, umb, NULL, NULL, NULL, NULL, NULL}};
-    if (wt_radial_mixed(rad, &vl, 23e-6, 0.01e-6, 200, tm, (size_t)ntm, mh, 2, pb, NULL) != WT_OK) return 1;
-    wt_radial_free(rad);
+    if (wt__radial_mixed(rad, &vl, 23e-6, 0.01e-6, 200, tm, (size_t)ntm, mh, 2, pb, NULL) != WT_OK) return 1;
+    wt__radial_free(rad);
     mixed_fe1d(1500, 10.0, 23e-6, ntm, tm, uf, sf, rst);
     double ufb[61];
     mixed_fe1d(1500, 10.0, 23e-6, ntm, tm, ufb, sfb, RP);
@@ -294,10 +294,10 @@ int main(int argc, char **argv)
             for (int b = 0; b < 3; b++) {
                 wt_circ *x = galerkin(nrs[a], nhs[b], 1, 1, NULL), *y = galerkin(nrs[a], nhs[b], 0, 0, NULL);
                 double ox[WT_CIRC_NF], oy[WT_CIRC_NF];
-                wt_circ_static(x, RP, 0, ox);
-                wt_circ_static(y, RP, 0, oy);
+                wt__circ_static(x, RP, 0, ox);
+                wt__circ_static(y, RP, 0, oy);
                 fprintf(md, "| %d | %d | %.4e | %.3f | %.4e | %.3f |\n", nrs[a], nhs[b], ox[0], ox[6], oy[0], oy[6]);
-                wt_circ_free(x), wt_circ_free(y);
+                wt__circ_free(x), wt__circ_free(y);
             }
         fprintf(md, "\n### Transient, 10 us trapezoidal pulse, histories 0-120 us at r = r_p\n\n"
                     "Max |Galerkin - FE| over the history divided by the FE peak (FE 80 x 32, grading 3, explicit central differences):\n\n"
@@ -319,7 +319,7 @@ int main(int argc, char **argv)
             fprintf(md, "| %d x %d | %.1f | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %.1f%% |\n", cases[q][0], cases[q][1], secs,
                     100 * hist_err(gt, ref, 0, 0), 100 * hist_err(gt, ref, 1, 0), 100 * hist_err(gt, ref, 2, 0),
                     100 * hist_err(gt, ref, 0, 6), 100 * hist_err(gt, ref, 1, 6), 100 * hist_err(gt, ref, 2, 6));
-            wt_circ_free(x);
+            wt__circ_free(x);
         }
         double *r2 = malloc(sizeof(double) * 3 * 7 * NT);
         fe_transient(40, 16, 3, r2);
@@ -354,7 +354,7 @@ int main(int argc, char **argv)
             fprintf(md, "| transient peak u(r_p, 0) / peak u(r_p, 90 deg) | about 1/2 | %.2f | %.2f |\n", g0 / g9, p0_ / p9);
         }
         fprintf(md, "| coupled fundamental | 2.6 kHz | %.0f Hz | |\n", fcg[0]);
-        fprintf(md, "| homogeneous axisymmetric fundamental | 6.1 kHz | %.0f Hz | |\n\n", wt_circ_mode_freqs(chom, 0, &nc)[0]);
+        fprintf(md, "| homogeneous axisymmetric fundamental | 6.1 kHz | %.0f Hz | |\n\n", wt__circ_mode_freqs(chom, 0, &nc)[0]);
         fprintf(md, "Where the seed and the converged solutions agree (the axisymmetric fundamental, the transient u at theta = 0 "
                     "about half that at 90 deg) the table shows it. "
                     "The Galerkin solution with the validated trial set and the finite elements agree (static u within "
@@ -406,6 +406,6 @@ int main(int argc, char **argv)
     (void)t_gal;
     free(pf);
     free(ref), free(gt);
-    wt_circ_free(cg), wt_circ_free(cs), wt_circ_free(ct), wt_circ_free(chom);
+    wt__circ_free(cg), wt__circ_free(cs), wt__circ_free(ct), wt__circ_free(chom);
     return vdoc_close(&d);
 }

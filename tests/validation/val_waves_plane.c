@@ -92,7 +92,7 @@ static int modal(const problem *p, size_t n_modes, const double *rs, size_t ns, 
     wt_radial_def d = {p->kind, p->inner, p->outer, p->rp, 1, &L, p->bf};
     wt_radial *s = NULL;
     double t0 = now();
-    if (wt_radial_create(&d, &s, NULL) != WT_OK) return -1;
+    if (wt__radial_create(&d, &s, NULL) != WT_OK) return -1;
     wt_radial_load ld = {p->load, p->amp, p->hist, p->visco, p->ts, p->te, p->method};
     double *t = times(p);
     wt_radial_hist *hh = calloc(ns, sizeof *hh);
@@ -100,9 +100,9 @@ static int modal(const problem *p, size_t n_modes, const double *rs, size_t ns, 
         wt_radial_hist x = {rs[i], out[i].u, out[i].v, out[i].srr, out[i].stt, out[i].szz, out[i].trz};
         hh[i] = x;
     }
-    int rc = wt_radial_response(s, &ld, n_modes, t, p->nt, hh, ns, NULL) == WT_OK ? 0 : -1;
+    int rc = wt__radial_response(s, &ld, n_modes, t, p->nt, hh, ns, NULL) == WT_OK ? 0 : -1;
     if (secs) *secs = now() - t0;
-    wt_radial_free(s);
+    wt__radial_free(s);
     free(hh);
     free(t);
     return rc;
@@ -174,10 +174,10 @@ static problem appendix_m(void)
 static void speeds_and_modes(vdoc *D)
 {
     wt_waves_material m = {E0, RHO, NU, 0, 0, 0, WT_SLS_EXACT};
-    double cd = wt_waves_cd(&m), cs = wt_waves_cs(&m);
+    double cd = wt__waves_cd(&m), cs = wt__waves_cs(&m);
     /* Table I: E = 4.5e4 psi, rho = 8.7e-5 lb s2/in4, nu = 0.48 (the same gelatin in inch units). */
     wt_waves_material t1 = {4.5e4 * 6894.757293168361, 8.7e-5 * 4.4482216152605 / (IN * IN * IN * IN), 0.48, 0, 0, 0, WT_SLS_EXACT};
-    double cd1 = wt_waves_cd(&t1), cs1 = wt_waves_cs(&t1);
+    double cd1 = wt__waves_cd(&t1), cs1 = wt__waves_cs(&t1);
     CHECK_REL(cd1 / IN, 6.74e4, 2e-3, "Table I c_d = 6.74e4 in/s (%.4g in/s)", cd1 / IN);
     CHECK_REL(cs1 / IN, 1.322e4, 2e-3, "Table I c_s = 1.322e4 in/s (%.4g in/s)", cs1 / IN);
     CHECK_REL(cd, 1.71e3, 5e-3, "appendix M: c_e = 1.71 km/s (%.1f m/s)", cd);
@@ -213,12 +213,12 @@ static void speeds_and_modes(vdoc *D)
         wt_radial_layer_def L = {RO, E0, RHO, NU};
         wt_radial_def d = {cs_[c].kind, cs_[c].inner, cs_[c].outer, RP, 1, &L, 0};
         wt_radial *s;
-        wt_radial_create(&d, &s, NULL);
-        wt_radial_solve_modes(s, 101);
-        double w_mid = 0.5 * (wt_radial_omega(s, 99) + wt_radial_omega(s, 100));
+        wt__radial_create(&d, &s, NULL);
+        wt__radial_solve_modes(s, 101);
+        double w_mid = 0.5 * (wt__radial_omega(s, 99) + wt__radial_omega(s, 100));
         double ro[] = {RO}, E[] = {E0}, rho[] = {RHO}, nu[] = {NU};
         fe_radial_def fd = {cs_[c].kind, cs_[c].inner, cs_[c].outer, RP, 1, ro, E, rho, nu, 0, 0, 0, 4000, 0.9};
-        long nfe = fe_radial_count_below(&fd, w_mid), nm = wt_radial_count_below(s, w_mid);
+        long nfe = fe_radial_count_below(&fd, w_mid), nm = wt__radial_count_below(s, w_mid);
         int rigid = cs_[c].kind == 2 && cs_[c].inner == 0 && cs_[c].outer == 0;
         CHECK(nm == 100 && nfe == 100 + rigid, "%s: 100 eigenvalues below f100.5 (modal %ld, FE inertia %ld%s)",
               cs_[c].name, nm, nfe, rigid ? " incl. rigid" : "");
@@ -226,16 +226,16 @@ static void speeds_and_modes(vdoc *D)
         double wfe[4];
         fe_radial_eigen(&fd, 4, wfe);
         double *wf = wfe + rigid;
-        double e1 = fabs(wf[0] / wt_radial_omega(s, 0) - 1), e3 = fabs(wf[2] / wt_radial_omega(s, 2) - 1);
+        double e1 = fabs(wf[0] / wt__radial_omega(s, 0) - 1), e3 = fabs(wf[2] / wt__radial_omega(s, 2) - 1);
         CHECK(e1 < 2e-4 && e3 < 2e-4, "%s: FE eigenfrequencies 1 and 3 within 2e-4 (%.2g, %.2g)", cs_[c].name, e1, e3);
         if (rigid) CHECK(wfe[0] < 1e-3 * wf[0], "free-free shear: FE has the rigid mode at 0 (%.3g rad/s)", wfe[0]);
         vdoc_printf(D, "| %s | %.1f | %.1f | %.1f | %.1f | %.1f | %ld / %ld%s |\n", cs_[c].name,
-                    wt_radial_omega(s, 0) / (2 * M_PI), wt_radial_omega(s, 1) / (2 * M_PI), wt_radial_omega(s, 2) / (2 * M_PI),
+                    wt__radial_omega(s, 0) / (2 * M_PI), wt__radial_omega(s, 1) / (2 * M_PI), wt__radial_omega(s, 2) / (2 * M_PI),
                     wf[0] / (2 * M_PI), wf[2] / (2 * M_PI), nm, nfe, rigid ? " (FE: + rigid)" : "");
         if (c == 0)
-            CHECK_REL(wt_radial_omega(s, 0) / (2 * M_PI), 6.1e3, 0.01, "appendix M: fundamental 6.1 kHz (%.1f Hz)",
-                      wt_radial_omega(s, 0) / (2 * M_PI));
-        wt_radial_free(s);
+            CHECK_REL(wt__radial_omega(s, 0) / (2 * M_PI), 6.1e3, 0.01, "appendix M: fundamental 6.1 kHz (%.1f Hz)",
+                      wt__radial_omega(s, 0) / (2 * M_PI));
+        wt__radial_free(s);
     }
     vdoc_printf(D, "\nThe seed's fundamental axisymmetric resonance of the appendix-M cylinder is 6.1 kHz; the first "
                    "free-free plane-strain mode is the one it refers to.\n\n");
@@ -420,18 +420,18 @@ static void plane_stress(vdoc *D)
     CHECK(zz, "plane stress: sigma_zz = 0 (Eq. C11)");
     /* The seed's ratio: same prescribed displacement -> stresses smaller by (c_sigma/c_d)^2. */
     wt_waves_material mat = {E0, RHO, NU, 0, 0, 0, WT_SLS_EXACT};
-    double cd = wt_waves_cd(&mat), csig = sqrt(E0 / (RHO * (1 - NU * NU))), ratio2 = (csig / cd) * (csig / cd);
+    double cd = wt__waves_cd(&mat), csig = sqrt(E0 / (RHO * (1 - NU * NU))), ratio2 = (csig / cd) * (csig / cd);
     wt_radial_layer_def L = {RO, E0, RHO, NU};
     wt_radial_def ds = {WT_RADIAL_PLANE_STRESS, WT_INNER_DISPLACEMENT, WT_OUTER_FREE, RP, 1, &L, 0}, de = ds;
     de.kind = WT_RADIAL_PLANE_STRAIN;
     wt_radial *a, *b;
-    wt_radial_create(&de, &a, NULL);
-    wt_radial_create(&ds, &b, NULL);
+    wt__radial_create(&de, &a, NULL);
+    wt__radial_create(&ds, &b, NULL);
     double ua, dua, ub, dub, sa, sb;
-    wt_radial_static(a, RP, &ua, &dua);
-    wt_radial_static(b, RP, &ub, &dub);
-    wt_radial_stress(a, RP, ua, dua, &sa, NULL, NULL, NULL);
-    wt_radial_stress(b, RP, ub, dub, &sb, NULL, NULL, NULL);
+    wt__radial_static(a, RP, &ua, &dua);
+    wt__radial_static(b, RP, &ub, &dub);
+    wt__radial_stress(a, RP, ua, dua, &sa, NULL, NULL, NULL);
+    wt__radial_stress(b, RP, ub, dub, &sb, NULL, NULL, NULL);
     double rstat = sb / sa;
     /* Dynamic: a displacement ramp of 1 um over 1 us then held; peak |sigma_rr(r_p)|. */
     double tr[] = {0, 1e-6, 60e-6}, fr[] = {0, 1, 1};
@@ -477,8 +477,8 @@ static void plane_stress(vdoc *D)
     h6_free(f, 3);
     h6_free(ha, 1);
     h6_free(hb, 1);
-    wt_radial_free(a);
-    wt_radial_free(b);
+    wt__radial_free(a);
+    wt__radial_free(b);
 }
 
 /* ---------------------------------------------------------------- pure shear */
@@ -592,7 +592,7 @@ static void viscoelastic(vdoc *D)
             es[k] = err(m[k], f, 3, nt, 3, 0);
         }
         double wr, wi;
-        wt_sls_omega(2 * M_PI * 6074.65, p.ts, p.te, 0, &wr, &wi);
+        wt__sls_omega(2 * M_PI * 6074.65, p.ts, p.te, 0, &wr, &wi);
         vdoc_printf(D, "| %.3g / %.3g | %.3g | %.2e | %.2e | %.2e | %.2e | %.2e | %.2e |\n", p.ts * 1e6, p.te * 1e6,
                     wi / hypot(wr, wi), eu[0], es[0], eu[1], es[1], eu[2], es[2]);
         CHECK(eu[0] < 0.01 && es[0] < 0.02, "SLS %.3g/%.3g us: exact modal solution within 1%% (u %.2e) and 2%% (sigma_tt %.2e) "

@@ -63,16 +63,16 @@ static int modal(const wt_radial_layer_def *L, size_t nl, size_t nmodes, h4 *out
     for (int k = 0; k < NT; k++) t[k] = DUR * k / (NT - 1);
     double t0 = now();
     wt_radial *s;
-    if (wt_radial_create(&d, &s, NULL) != WT_OK) return -1;
+    if (wt__radial_create(&d, &s, NULL) != WT_OK) return -1;
     wt_radial_load ld = {WT_LOAD_PRESSURE, 1.0, &TRAP, 0, 0, 0, WT_SLS_EXACT};
     wt_radial_hist h[3];
     for (int i = 0; i < 3; i++) {
         wt_radial_hist x = {RS[i], out[i].u, NULL, out[i].srr, out[i].stt, out[i].szz, NULL};
         h[i] = x;
     }
-    int rc = wt_radial_response(s, &ld, nmodes, t, NT, h, 3, NULL) == WT_OK ? 0 : -1;
+    int rc = wt__radial_response(s, &ld, nmodes, t, NT, h, 3, NULL) == WT_OK ? 0 : -1;
     if (secs) *secs = now() - t0;
-    wt_radial_free(s);
+    wt__radial_free(s);
     return rc;
 }
 
@@ -141,50 +141,50 @@ int main(int argc, char **argv)
     /* Eigenfrequencies and counts. */
     wt_radial_def d = {WT_RADIAL_PLANE_STRAIN, WT_INNER_TRACTION, WT_OUTER_FREE, RP, NSEG, L, 0};
     wt_radial *s;
-    wt_radial_create(&d, &s, NULL);
+    wt__radial_create(&d, &s, NULL);
     double t0 = now();
-    wt_radial_solve_modes(s, 201);
+    wt__radial_solve_modes(s, 201);
     double tmodes = now() - t0;
     fe_radial_def fd = {0, 0, 0, RP, NSEG, ro, E, rho, nu, 0, 0, 0, 20, 0.9};
     double wfe[10];
     fe_radial_eigen(&fd, 10, wfe);
     double worst = 0;
-    for (int j = 0; j < 10; j++) worst = fmax(worst, fabs(wfe[j] / wt_radial_omega(s, (size_t)j) - 1));
+    for (int j = 0; j < 10; j++) worst = fmax(worst, fabs(wfe[j] / wt__radial_omega(s, (size_t)j) - 1));
     CHECK(worst < 1e-3, "45 segments: the 10 lowest transfer-matrix frequencies agree with the FE eigenvalues (900 "
                         "elements, gsl_eigen_symm) within 1e-3 (%.2e)",
           worst);
-    double wmid[3] = {0.5 * (wt_radial_omega(s, 9) + wt_radial_omega(s, 10)), 0.5 * (wt_radial_omega(s, 99) + wt_radial_omega(s, 100)),
-                      0.5 * (wt_radial_omega(s, 199) + wt_radial_omega(s, 200))};
+    double wmid[3] = {0.5 * (wt__radial_omega(s, 9) + wt__radial_omega(s, 10)), 0.5 * (wt__radial_omega(s, 99) + wt__radial_omega(s, 100)),
+                      0.5 * (wt__radial_omega(s, 199) + wt__radial_omega(s, 200))};
     fd.elems_per_layer = 200;
     long cnt[3], cfe[3];
     for (int q = 0; q < 3; q++) {
-        cnt[q] = wt_radial_count_below(s, wmid[q]);
+        cnt[q] = wt__radial_count_below(s, wmid[q]);
         cfe[q] = fe_radial_count_below(&fd, wmid[q]);
     }
     CHECK(cnt[0] == 10 && cnt[1] == 100 && cnt[2] == 200 && cfe[0] == 10 && cfe[1] == 100 && cfe[2] == 200,
           "45 segments: 10, 100, 200 eigenvalues below the mid-gaps (Sturm count %ld %ld %ld, FE inertia %ld %ld %ld)", cnt[0],
           cnt[1], cnt[2], cfe[0], cfe[1], cfe[2]);
     /* Spacing of the roots: the closest pair among the first 200, against the mean spacing. */
-    double dmin = INFINITY, dmean = (wt_radial_omega(s, 200) - wt_radial_omega(s, 0)) / 200;
-    for (size_t j = 0; j + 1 < 201; j++) dmin = fmin(dmin, wt_radial_omega(s, j + 1) - wt_radial_omega(s, j));
+    double dmin = INFINITY, dmean = (wt__radial_omega(s, 200) - wt__radial_omega(s, 0)) / 200;
+    for (size_t j = 0; j + 1 < 201; j++) dmin = fmin(dmin, wt__radial_omega(s, j + 1) - wt__radial_omega(s, j));
     vdoc_printf(&D, "### Eigenfrequencies\n\n| mode | transfer matrices (Hz) | FE, 900 elements (Hz) | homogeneous (Hz) |\n"
                     "|---|---|---|---|\n");
     wt_radial_def dh = d;
     dh.layers = H;
     wt_radial *sh;
-    wt_radial_create(&dh, &sh, NULL);
-    wt_radial_solve_modes(sh, 10);
+    wt__radial_create(&dh, &sh, NULL);
+    wt__radial_solve_modes(sh, 10);
     for (int j = 0; j < 6; j++)
-        vdoc_printf(&D, "| %d | %.1f | %.1f | %.1f |\n", j + 1, wt_radial_omega(s, (size_t)j) / (2 * M_PI), wfe[j] / (2 * M_PI),
-                    wt_radial_omega(sh, (size_t)j) / (2 * M_PI));
+        vdoc_printf(&D, "| %d | %.1f | %.1f | %.1f |\n", j + 1, wt__radial_omega(s, (size_t)j) / (2 * M_PI), wfe[j] / (2 * M_PI),
+                    wt__radial_omega(sh, (size_t)j) / (2 * M_PI));
     vdoc_printf(&D, "\nThe first 200 modes took %.1f ms. Each mode is the root of a monotone Pruefer angle, so the count "
                     "below any frequency is exact: below the gaps after modes 10, 100 and 200 it is %ld, %ld, %ld, as the "
                     "inertia of the 9000-element FE matrices says (%ld, %ld, %ld). The closest pair of the first 200 is %.3g "
                     "of the mean spacing apart - the layering bunches the roots, which a scan at the mean spacing could "
                     "step over.\n\n",
                     tmodes * 1e3, cnt[0], cnt[1], cnt[2], cfe[0], cfe[1], cfe[2], dmin / dmean);
-    wt_radial_free(sh);
-    wt_radial_free(s);
+    wt__radial_free(sh);
+    wt__radial_free(s);
 
     /* Transient: modal vs FE. */
     size_t nms[] = {100, 200, 400, 800, 1600, 3200}, pers[] = {20, 40, 80, 160, 320};
