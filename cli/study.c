@@ -5,7 +5,9 @@
  * Members are drawn in order from one cursor (include/wt/study.h), so the inputs are those of
  * the seed whatever the worker count. A worker may run at most WINDOW members ahead of the
  * last row written, which bounds what waits in memory to be written. --resume reads the table
- * back (rows cut short by a crash are dropped), keeps its finished members and runs the rest.
+ * back (rows cut short by a crash are dropped), keeps its succeeded members and runs the rest:
+ * the members missing from it and those that failed (a failure may be transient, or fixed by a
+ * newer solver; a member that fails again keeps its new error).
  * Exit status: 0 every member succeeded, 1 some failed (the analysis says which it refuses),
  * 2 invalid study or table, 64 usage.
  */
@@ -219,6 +221,7 @@ int cmd_study(int argc, char **argv)
     int rc = load_study(path, &s);
     if (!rc && wt_study_table_create(s, &t) != WT_OK) rc = 1;
     if (!rc && resume) rc = resume_table(table_path, t, &done);
+    if (!rc && resume) done -= wt_study_table_reset_failed(t); /* failed members run again */
     if (!rc && wt_study_cursor_create(s, 0, &r.cur) != WT_OK) rc = 1;
     if (!rc && table_path && !(r.table = fopen(table_path, "w"))) {
         fprintf(stderr, "wt study: cannot write %s: %s\n", table_path, strerror(errno));

@@ -107,6 +107,9 @@ void wt_study_csv_row(const wt_study_table *t, size_t i, const char *job, FILE *
 /* Reads a table written by wt_study_csv_* back into t (for --resume): rows whose inputs differ
  * from the study's are an error (the table is another study's). *done counts the rows read. */
 wt_status wt_study_table_load_csv(wt_study_table *t, const char *text, size_t len, size_t *done, wt_error *err);
+/* Sets the failed members of t back to pending (their inputs kept, responses cleared), so that
+ * a resumed study runs them again; returns how many there were. */
+size_t wt_study_table_reset_failed(wt_study_table *t);
 
 /* The analyses the study asks for, over the members recorded so far: {"analyses": [...], "members":
  * {total, accepted, running, succeeded, failed, dismissed}, "design": {kind, seed, generator, samples}}, analyses in the

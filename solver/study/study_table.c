@@ -88,6 +88,18 @@ wt_status wt_study_table_set(wt_study_table *t, size_t i, wt_member_status st, c
     return WT_OK;
 }
 
+size_t wt_study_table_reset_failed(wt_study_table *t)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < t->n; i++) {
+        if (t->status[i] != WT_MEMBER_FAILED) continue;
+        t->status[i] = WT_MEMBER_PENDING;
+        for (size_t k = 0; k < t->s->n_responses; k++) t->y[i * t->s->n_responses + k] = NAN;
+        n++;
+    }
+    return n;
+}
+
 wt_member_status wt_study_table_status(const wt_study_table *t, size_t i) { return (wt_member_status)t->status[i]; }
 
 void wt_study_table_counts(const wt_study_table *t, size_t counts[5])

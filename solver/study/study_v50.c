@@ -8,7 +8,10 @@
  * of V50, where twice the drop of the profile log-likelihood (sigma re-maximised at each fixed
  * V50) reaches the chi-square(1) quantile 3.841 (its ends found by GSL's Brent solver). With the
  * logit link sigma is the logistic scale s (its standard deviation is pi s / sqrt 3). Outcomes
- * that separate completely (no velocity with both results) have no maximum: the fit says so.
+ * that separate (completely: every non-perforation below every perforation; or quasi-completely,
+ * both results at one velocity only; or all of one result) have no finite maximum: the entry
+ * is then "fit": "none" with the separation's kind, the reason and the bracket between the
+ * highest non-perforating and the lowest perforating velocity, instead of a fit.
  */
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_errno.h>
@@ -201,10 +204,60 @@ wt_status wt__v50_mle(const double *v, const int *y, size_t n, int logit, wt_v50
     return WT_OK;
 }
 
+/* What the analysis calls a perforation and which input is the velocity (echoed in its entry). */
+static json_t *event_doc(const wt_study_table *t, const wt_analysis_spec *a)
+{
+    json_t *ev = json_pack("{s:s}", "response", t->s->responses[a->response].name);
+    if (a->n_texts) {
+        json_t *l = json_array();
+        for (size_t i = 0; i < a->n_texts; i++) json_array_append_new(l, json_string(a->texts[i]));
+        json_object_set_new(ev, "outcomes", l);
+    } else {
+        json_object_set_new(ev, a->has_threshold == 2 ? "equals" : a->below ? "below" : "above", wt__study_json_number(a->threshold));
+    }
+    return ev;
+}
+
+/* Outcomes that separate (every non-perforation at or below every perforation) have no finite
+ * maximum: the entry reports the bracket [highest non-perforating, lowest perforating
+ * velocity] in which V50 lies and says why there is no fit. NULL when they do not separate. */
+static json_t *separation_doc(const double *v, const int *y, size_t n)
+{
+    double max0 = -INFINITY, min1 = INFINITY;
+    size_t n1 = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (y[i]) min1 = fmin(min1, v[i]), n1++;
+        else max0 = fmax(max0, v[i]);
+    }
+    if (n >= 2 && max0 > min1) return NULL;
+    const char *kind = n1 == 0 ? "none_perforated" : n1 == n ? "all_perforated" : max0 < min1 ? "complete" : "quasi_complete";
+    char why[256];
+    if (n1 == 0 || n1 == n)
+        snprintf(why, sizeof why, "%s of the %zu members perforated: the likelihood has no maximum; V50 lies %s the velocities tried",
+                 n1 ? "all" : "none", n, n1 ? "below" : "above");
+    else
+        snprintf(why, sizeof why, "the %zu outcomes separate %s: the likelihood has no finite maximum; V50 lies in bracket_mps", n,
+                 max0 < min1 ? "completely (every non-perforation below every perforation)"
+                             : "quasi-completely (both results only at one velocity, the bracket's ends)");
+    return json_pack("{s:s,s:s,s:s,s:[oo],s:n,s:n,s:I,s:I}", "fit", "none", "separation", kind, "reason", why, "bracket_mps",
+                     wt__study_json_number(max0), wt__study_json_number(min1), "v50_mps", "sigma_mps", "n", (json_int_t)n,
+                     "n_perforated", (json_int_t)n1);
+}
+
+static json_t *fit_doc(const wt_v50_fit *f, size_t n, size_t n1)
+{
+    json_t *(*num)(double) = wt__study_json_number;
+    return json_pack("{s:s,s:s,s:o,s:o,s:[oo],s:[oo],s:[oo],s:o,s:o,s:I,s:I,s:o}", "fit", "mle", "separation", "none", "v50_mps",
+                     num(f->v50), "sigma_mps", num(f->sigma), "ci95", num(f->ci_fisher[0]), num(f->ci_fisher[1]),
+                     "ci95_likelihood_ratio", num(f->ci_lr[0]), num(f->ci_lr[1]), "sigma_ci95", num(f->sigma_ci[0]),
+                     num(f->sigma_ci[1]), "v50_se_mps", num(f->v50_se), "sigma_se_mps", num(f->sigma_se), "n", (json_int_t)n,
+                     "n_perforated", (json_int_t)n1, "loglik", num(f->loglik));
+}
+
 json_t *wt__study_v50(const wt_study_table *t, const wt_analysis_spec *a)
 {
     wt_usable u;
-    size_t k = (size_t)a->response, n = 0;
+    size_t k = (size_t)a->response, n = 0, n1 = 0;
     wt__study_usable(t, k, -1, &u);
     if (u.bad) return wt__study_bias_refusal(t, k, &u);
     double *v = malloc((u.ok ? u.ok : 1) * sizeof *v);
@@ -218,19 +271,22 @@ json_t *wt__study_v50(const wt_study_table *t, const wt_analysis_spec *a)
             break;
         }
         v[n] = t->x[i * t->s->n_inputs + (size_t)a->input];
+        n1 += e != 0;
         y[n++] = e;
     }
-    wt_v50_fit f;
-    char why[256];
+    if (!r && v && y) r = separation_doc(v, y, n);
     if (!r && v && y) {
+        wt_v50_fit f;
+        char why[256];
         wt_status s = wt__v50_mle(v, y, n, a->logit, &f, why, sizeof why);
-        r = s != WT_OK ? wt__study_refusal(s == WT_ENOMEM ? "memory" : "no_fit", "%s", s == WT_ENOMEM ? "out of memory" : why)
-                       : json_pack("{s:f,s:f,s:[ff],s:[oo],s:[ff],s:f,s:f,s:I,s:s,s:f}", "v50_mps", f.v50, "sigma_mps", f.sigma, "ci95",
-                                   f.ci_fisher[0], f.ci_fisher[1], "ci95_likelihood_ratio", wt__study_json_number(f.ci_lr[0]),
-                                   wt__study_json_number(f.ci_lr[1]), "sigma_ci95", f.sigma_ci[0], f.sigma_ci[1], "v50_se_mps", f.v50_se,
-                                   "sigma_se_mps", f.sigma_se, "n", (json_int_t)n, "link", a->logit ? "logit" : "probit", "loglik", f.loglik);
+        r = s == WT_ENOMEM ? wt__study_refusal("memory", "out of memory") : s != WT_OK ? wt__study_refusal("no_fit", "%s", why) : fit_doc(&f, n, n1);
     }
     free(v);
     free(y);
+    if (r) {
+        json_object_set_new(r, "link", json_string(a->logit ? "logit" : "probit"));
+        json_object_set_new(r, "variable", json_string(t->s->input_names[a->input]));
+        json_object_set_new(r, "perforated", event_doc(t, a));
+    }
     return r;
 }

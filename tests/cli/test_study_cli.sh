@@ -47,6 +47,33 @@ check "the killed run left a partial table ($rows lines)" "[ $rows -gt 1 ] && [ 
 check "--resume completes the table: the same as an uninterrupted run" "cmp -s $tmp/t2.csv $tmp/t3.csv"
 check "--resume: the same analysis" "cmp -s $tmp/a2.json $tmp/a3.json"
 
+# v50 on outcomes that separate completely: no fit, the bracket and the reason, not an error
+cat > "$tmp/sep.json" <<'J'
+{"base": {"projectile": {"diameter": "0.25 in", "mass": "1.04 g"}, "impact": {"velocity": "600 ft/s"},
+          "target": {"layers": [{"material": "gelatin-20", "thickness": "2 in"}]}, "outputs": ["penetration"]},
+ "variables": [{"path": "/impact/velocity", "range": ["100 ft/s", "1500 ft/s"], "count": 8}],
+ "design": {"kind": "grid"},
+ "responses": ["/penetration/outcome"],
+ "analyses": [{"kind": "v50", "response": "/penetration/outcome"}]}
+J
+"$wt" study "$tmp/sep.json" --table "$tmp/sep.csv" > "$tmp/sep.out" 2> /dev/null
+check "separated grid: exit 0" "[ $? -eq 0 ]"
+check "separated grid: fit none, separation complete, no error" \
+  "jq -e '.analyses[0] | .fit == \"none\" and .separation == \"complete\" and (has(\"error\") | not) and .v50_mps == null and (.reason | test(\"separate completely\"))' $tmp/sep.out > /dev/null"
+lo=$(awk -F, '$5 != "perforated" && NR > 1 { v = $4 } END { print v }' "$tmp/sep.csv")
+hi=$(awk -F, '$5 == "perforated" && !h { h = $4 } END { print h }' "$tmp/sep.csv")
+check "separated grid: the bracket is [highest non-perforating $lo, lowest perforating $hi] m/s" \
+  "jq -e --argjson lo $lo --argjson hi $hi '.analyses[0].bracket_mps == [\$lo, \$hi] and .analyses[0].n_perforated == 5' $tmp/sep.out > /dev/null"
+check "v50 entries name the variable and what perforated means" \
+  "jq -e '.analyses[0].variable == \"/impact/velocity\" and .analyses[0].perforated == {\"response\": \"/penetration/outcome\", \"outcomes\": [\"perforated\"]}' $tmp/sep.out > /dev/null"
+
+# --resume runs the failed members again (and the missing ones), not the succeeded ones
+awk -F, 'BEGIN { OFS = "," } NR == 3 { $3 = "failed"; $5 = "" } NR == 6 { $5 = "stale" } NR <= 7 { print }' "$tmp/sep.csv" > "$tmp/res.csv"
+"$wt" study "$tmp/sep.json" --table "$tmp/res.csv" --resume > /dev/null 2> "$tmp/res.err"
+check "--resume: the failed member 1 and the missing 6, 7 run again: 3 members" "grep -q '3/3 members' $tmp/res.err"
+check "--resume: member 1 succeeded now, member 4's kept row untouched" \
+  "[ \"\$(sed -n 3p $tmp/res.csv | cut -d, -f3)\" = succeeded ] && [ \"\$(sed -n 6p $tmp/res.csv | cut -d, -f5)\" = stale ]"
+
 sed 's/"seed": 4/"seed": 5/' "$tmp/s.json" > "$tmp/s5.json"
 "$wt" study "$tmp/s5.json" --table "$tmp/t2.csv" --resume > /dev/null 2> "$tmp/err5"
 check "--resume with another seed's table: exit 2" "[ $? -eq 2 ]"
