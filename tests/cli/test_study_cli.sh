@@ -66,6 +66,9 @@ check "separated grid: the bracket is [highest non-perforating $lo, lowest perfo
   "jq -e --argjson lo $lo --argjson hi $hi '.analyses[0].bracket_mps == [\$lo, \$hi] and .analyses[0].n_perforated == 5' $tmp/sep.out > /dev/null"
 check "v50 entries name the variable and what perforated means" \
   "jq -e '.analyses[0].variable == \"/impact/velocity\" and .analyses[0].perforated == {\"response\": \"/penetration/outcome\", \"outcomes\": [\"perforated\"]}' $tmp/sep.out > /dev/null"
+py=/usr/bin/python3; [ -x "$py" ] || py=python3
+check "the analyses validate against schema/analysis.schema.json" \
+  "$py tests/lib/validate_json.py schema/analysis.schema.json s=$tmp/sep.out a=$tmp/a2.json > /dev/null"
 
 # --resume runs the failed members again (and the missing ones), not the succeeded ones
 awk -F, 'BEGIN { OFS = "," } NR == 3 { $3 = "failed"; $5 = "" } NR == 6 { $5 = "stale" } NR <= 7 { print }' "$tmp/sep.csv" > "$tmp/res.csv"
