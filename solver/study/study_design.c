@@ -9,7 +9,16 @@
  *   pi_j(i), pi_j a pseudo-random permutation of 0..N-1 keyed by (seed, j) (a Feistel network
  *   on the next power of two with cycle walking, so no permutation is stored), and the point is
  *   uniform within it.
- * sobol: the Sobol' sequence of GSL (gsl_qrng_sobol), point i + 1 (the origin skipped).
+ * sobol: the Sobol' sequence of GSL (gsl_qrng_sobol). GSL's points are unscrambled (the same
+ *   for every seed), so by default each is randomised by a random digital shift (Owen's
+ *   "digital shift", L'Ecuyer and Lemieux 2002): coordinate d of a point, a 30-bit binary
+ *   fraction k / 2^30, becomes ((k XOR s_d) + r_d) / 2^30 with s_d (30 bits) and r_d in [0, 1)
+ *   from splitmix64 of (seed, d) - an XOR of the binary digits with an infinite random digit
+ *   string. Every shifted point is uniform on the unit cube and the shifted sequence keeps the
+ *   (t, s)-net structure, so seeds give independent replicates of the same low-discrepancy
+ *   design and the spread of an estimate across seeds is an honest error bar. Member i is
+ *   point i (the origin included: the first 2^m points stay a net). With "scramble": "none"
+ *   the design is GSL's sequence itself, member i point i + 1 (the origin skipped).
  * saltelli: Saltelli's scheme (Saltelli et al. 2010) for first- and total-order indices: base
  *   point b of a 2d-dimensional Sobol' sequence gives A (first d) and B (last d); the d + 2
  *   members of block b are A, B and A with column j taken from B, j = 0..d-1.
@@ -39,6 +48,9 @@ struct wt_study_cursor {
     gsl_rng *r1, *r2;
     gsl_qrng *q;
     size_t q_points; /* points drawn from q so far */
+    unsigned shift[2 * WT_SOBOL_MAX_DIM]; /* the digital shift: 30 bits and the fraction below them */
+    double shift_lo[2 * WT_SOBOL_MAX_DIM];
+    double raw[2 * WT_SOBOL_MAX_DIM]; /* GSL's own last point */
     double *point;   /* the last point (n_dims, or 2 n_dims for saltelli) */
 };
 
@@ -188,6 +200,11 @@ wt_status wt_study_cursor_create(const wt_study *s, size_t first, wt_study_curso
     size_t qdim = s->design == WT_DESIGN_SALTELLI ? 2 * s->n_dims : s->n_dims;
     c->point = calloc(qdim + 1, sizeof *c->point);
     if ((s->design == WT_DESIGN_SOBOL || s->design == WT_DESIGN_SALTELLI) && qdim > 0) c->q = gsl_qrng_alloc(gsl_qrng_sobol, (unsigned)qdim);
+    for (size_t d = 0; s->scramble && d < qdim && d < 2 * WT_SOBOL_MAX_DIM; d++) {
+        unsigned long long h = wt__study_mix(wt__study_mix((unsigned long long)s->seed ^ 0x5c7a3b1ed0c0ffeeULL) + d);
+        c->shift[d] = (unsigned)(h >> 34);                          /* 30 bits */
+        c->shift_lo[d] = (double)(h & ((1ULL << 34) - 1)) / 0x1p34; /* the digits below them */
+    }
     if (!c->r1 || !c->r2 || !c->point || ((s->design == WT_DESIGN_SOBOL || s->design == WT_DESIGN_SALTELLI) && qdim > 0 && !c->q)) {
         wt_study_cursor_free(c);
         return WT_ENOMEM;
@@ -206,16 +223,23 @@ void wt_study_cursor_free(wt_study_cursor *c)
     free(c);
 }
 
-/* Advances the Sobol' generator to hold point p (points are numbered from 0, the origin). */
+/* Advances the Sobol' generator to hold point p (points are numbered from 0, the origin),
+ * digitally shifted when the study is scrambled (into c->point; GSL's own point in raw). */
 static void sobol_point(wt_study_cursor *c, size_t p)
 {
+    if (!c->s->scramble) p++; /* unscrambled: the origin is skipped */
     if (c->q_points > p + 1) {
         gsl_qrng_init(c->q);
         c->q_points = 0;
     }
     while (c->q_points <= p) {
-        gsl_qrng_get(c->q, c->point);
+        gsl_qrng_get(c->q, c->raw);
         c->q_points++;
+    }
+    size_t qdim = c->s->design == WT_DESIGN_SALTELLI ? 2 * c->s->n_dims : c->s->n_dims;
+    for (size_t d = 0; d < qdim; d++) {
+        unsigned k = (unsigned)(c->raw[d] * 0x1p30); /* exact: GSL's points are multiples of 2^-30 */
+        c->point[d] = c->s->scramble ? ((double)(k ^ c->shift[d]) + c->shift_lo[d]) / 0x1p30 : c->raw[d];
     }
 }
 
@@ -232,12 +256,12 @@ static void cursor_member(wt_study_cursor *c, size_t i, double *x)
             if (s->design == WT_DESIGN_LHS) u[d] = lhs_uniform(s, i, d, u[d]);
         }
     } else if (s->design == WT_DESIGN_SOBOL && c->q) {
-        sobol_point(c, i + 1);
+        sobol_point(c, i);
         for (size_t d = 0; d < s->n_dims; d++) u[d] = fmin(fmax(c->point[d], U_MIN), U_MAX);
     } else if (s->design == WT_DESIGN_SALTELLI && c->q) {
         size_t b, k;
         wt__study_saltelli_position(s, i, &b, &k);
-        sobol_point(c, b + 1);
+        sobol_point(c, b);
         saltelli_uniforms(s, k, c->point, u);
         for (size_t d = 0; d < s->n_dims; d++) u[d] = fmin(fmax(u[d], U_MIN), U_MAX);
     }

@@ -101,6 +101,7 @@ struct wt_study {
     wt_analysis_spec analyses[WT_STUDY_MAX_ANALYSES];
     size_t n_analyses;
     int keep_results;
+    int scramble; /* sobol, saltelli: 1 random digital shift from the seed (default), 0 none */
 };
 
 /* study_design.c: the design uniforms of member i (n_dims of them, in (0,1)), the Saltelli

@@ -195,7 +195,8 @@ static wt_status design_size(wt_parser *p, wt_study *st)
 
 static wt_status parse_design(wt_parser *p, json_t *doc, wt_study *st)
 {
-    static const char *const keys[] = {"kind", "samples", "seed", NULL};
+    static const char *const keys[] = {"kind", "samples", "seed", "scramble", NULL};
+    static const char *const scrambles[] = {"none", "digital_shift", NULL};
     json_t *d, *unused;
     wt_status s = wt__parse_enter(p, doc, "design", WT_P_REQUIRED, keys, NULL, &d, &unused);
     if (s != WT_OK) return s;
@@ -208,6 +209,10 @@ static wt_status parse_design(wt_parser *p, json_t *doc, wt_study *st)
     else if (s == WT_OK && json_object_get(d, "samples"))
         s = wt__parser_fail(p, "samples", WT_EINVAL, "a grid has as many members as its values cross; drop samples");
     if (s == WT_OK) s = wt__parse_int(p, d, "seed", 0, 0, 4294967295L, 1, &seed, NULL);
+    st->scramble = 1;
+    if (s == WT_OK) s = wt__parse_enum(p, d, "scramble", scrambles, 1, &st->scramble, NULL);
+    if (s == WT_OK && json_object_get(d, "scramble") && kind != WT_DESIGN_SOBOL && kind != WT_DESIGN_SALTELLI)
+        s = wt__parser_fail(p, "scramble", WT_EINVAL, "only the sobol and saltelli designs are scrambled");
     st->samples = (size_t)samples;
     st->seed = (unsigned long)seed;
     long misfit = s == WT_OK && kind == WT_DESIGN_GRID ? grid_misfit(st) : -1;
@@ -351,7 +356,8 @@ const char *wt_study_design(const wt_study *s) { return design_names[s->design];
 unsigned long wt_study_seed(const wt_study *s) { return s->seed; }
 const char *wt_study_generator(const wt_study *s)
 {
-    return s->design == WT_DESIGN_SOBOL || s->design == WT_DESIGN_SALTELLI ? "gsl_qrng_sobol" : "gsl_rng_mt19937 (two streams a member)";
+    if (s->design != WT_DESIGN_SOBOL && s->design != WT_DESIGN_SALTELLI) return "gsl_rng_mt19937 (two streams a member)";
+    return s->scramble ? "gsl_qrng_sobol, random digital shift (splitmix64 of seed and dimension)" : "gsl_qrng_sobol (unscrambled)";
 }
 size_t wt_study_size(const wt_study *s) { return s->size; }
 size_t wt_study_n_inputs(const wt_study *s) { return s->n_inputs; }

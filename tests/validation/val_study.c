@@ -88,23 +88,34 @@ static void ishigami_exact(double S[3], double ST[3])
     ST[2] = V13 / V;
 }
 
-static void ishigami_at(vdoc *d, size_t n, int final)
+/* The Ishigami function's Saltelli study (N base samples) and its indices. */
+static void ishigami_indices(size_t n, unsigned long seed, const char *scramble, long bootstrap, wt_sobol_index idx[3])
 {
     char text[2048];
     snprintf(text, sizeof text, "{\"base\": " SPIN_BASE ", \"variables\": [%s, %s, %s], \"design\": {\"kind\": \"saltelli\", \"samples\": %zu,"
-             " \"seed\": 3}, \"responses\": [\"/penetration/depth_m\"]}",
+             " \"seed\": %lu, \"scramble\": \"%s\"}, \"responses\": [\"/penetration/depth_m\"]}",
              "{\"path\": \"/impact/spin/0\", \"distribution\": {\"kind\": \"uniform\", \"low\": -3.141592653589793, \"high\": 3.141592653589793}}",
              "{\"path\": \"/impact/spin/1\", \"distribution\": {\"kind\": \"uniform\", \"low\": -3.141592653589793, \"high\": 3.141592653589793}}",
-             "{\"path\": \"/impact/spin/2\", \"distribution\": {\"kind\": \"uniform\", \"low\": -3.141592653589793, \"high\": 3.141592653589793}}", n);
+             "{\"path\": \"/impact/spin/2\", \"distribution\": {\"kind\": \"uniform\", \"low\": -3.141592653589793, \"high\": 3.141592653589793}}", n,
+             seed, scramble);
     wt_study *s = parse_or_die(text);
     size_t m = wt_study_size(s), i;
-    double *f = malloc(m * sizeof *f), x[3], S[3], ST[3];
+    double *f = malloc(m * sizeof *f), x[3];
     wt_study_cursor *c;
     wt_study_cursor_create(s, 0, &c);
     while (wt_study_cursor_next(c, &i, x)) f[i] = ishigami(x);
     wt_study_cursor_free(c);
+    wt__sobol_indices(f, n, 3, bootstrap, seed, idx);
+    free(f);
+    wt_study_free(s);
+}
+
+static void ishigami_at(vdoc *d, size_t n, int final)
+{
+    size_t m = n * 5;
+    double S[3], ST[3];
     wt_sobol_index idx[3];
-    wt__sobol_indices(f, n, 3, 500, 3, idx);
+    ishigami_indices(n, 3, "digital_shift", 500, idx);
     ishigami_exact(S, ST);
     double worst = 0;
     for (int j = 0; j < 3; j++) worst = fmax(worst, fmax(fabs(idx[j].first - S[j]), fabs(idx[j].total - ST[j])));
@@ -120,8 +131,54 @@ static void ishigami_at(vdoc *d, size_t n, int final)
               ST[j], idx[j].total_ci[0], idx[j].total_ci[1]);
     }
     if (final) CHECK(worst < 0.02, "Ishigami: every index within 0.02 of its analytic value at N = 2^14 (worst %.4f)", worst);
-    free(f);
-    wt_study_free(s);
+}
+
+/* Replicates over seeds: the scrambled design's estimates scatter around the analytic values
+ * (the replicate interval mean +- t s / sqrt(R) covers them) and its bootstrap interval is about
+ * as wide as that scatter; the unscrambled design gives one estimate whatever the seed. */
+#define REPS 20
+static void ishigami_seeds(vdoc *d)
+{
+    const size_t n = 4096;
+    double S[3], ST[3], est[2][3][REPS], half[2][3] = {{0}};
+    ishigami_exact(S, ST);
+    wt_sobol_index idx[3];
+    for (int r = 0; r < REPS; r++) {
+        ishigami_indices(n, 100 + (unsigned long)r, "digital_shift", 200, idx);
+        for (int j = 0; j < 3; j++) {
+            est[0][j][r] = idx[j].first;
+            est[1][j][r] = idx[j].total;
+            half[0][j] += (idx[j].first_ci[1] - idx[j].first_ci[0]) / 2 / REPS;
+            half[1][j] += (idx[j].total_ci[1] - idx[j].total_ci[0]) / 2 / REPS;
+        }
+    }
+    wt_sobol_index u0[3], u1[3];
+    ishigami_indices(n, 100, "none", 10, u0);
+    ishigami_indices(n, 101, "none", 10, u1);
+    double t = gsl_cdf_tdist_Pinv(0.975, REPS - 1);
+    vdoc_printf(d, "%d seeds, N = %zu, scrambled (random digital shift) Saltelli design: mean over seeds, the replicate 95 %% interval "
+                   "mean +- t s / sqrt(R), the standard deviation s across seeds and the mean bootstrap half-width of one run "
+                   "(200 resamples; 1.96 s for an interval that is exactly as wide as the error).\n\n| index | analytic | mean | replicate 95 %% | s | "
+                   "bootstrap half-width / 1.96 s |\n|---|---|---|---|---|---|\n", REPS, n);
+    for (int o = 0; o < 2; o++)
+        for (int j = 0; j < 3; j++) {
+            double m = gsl_stats_mean(est[o][j], 1, REPS), sd = gsl_stats_sd(est[o][j], 1, REPS), lo = m - t * sd / sqrt(REPS),
+                   hi = m + t * sd / sqrt(REPS), truth = o ? ST[j] : S[j];
+            vdoc_printf(d, "| %s%d | %.4f | %.4f | [%.4f, %.4f] | %.4f | %.2f |\n", o ? "ST" : "S", j + 1, truth, m, lo, hi, sd,
+                        half[o][j] / (1.96 * sd));
+            CHECK(truth >= lo - 1e-3 && truth <= hi + 1e-3, "scrambled Ishigami %s%d over %d seeds: %.4f within the replicate interval [%.4f, %.4f] (+-0.001)",
+                  o ? "ST" : "S", j + 1, REPS, truth, lo, hi);
+            CHECK(sd > 0, "scrambled Ishigami %s%d: seeds give different replicates (s = %.2e)", o ? "ST" : "S", j + 1, sd);
+            CHECK(half[o][j] >= 1.96 * sd, "scrambled Ishigami %s%d: bootstrap half-width %.4f not below the replicates' 1.96 s = %.4f",
+                  o ? "ST" : "S", j + 1, half[o][j], 1.96 * sd);
+        }
+    CHECK(u0[0].first == u1[0].first && u0[1].total == u1[1].total, "unscrambled (\"scramble\": \"none\"): seeds 100 and 101 give the same estimate");
+    vdoc_printf(d, "\nUnscrambled (`\"scramble\": \"none\"`, GSL's sequence itself) every seed gives the same points and the same "
+                   "estimate (S1 = %.4f for seeds 100 and 101): repeating it says nothing about its error. Scrambled, the "
+                   "replicates scatter about the analytic values (each inside its replicate interval, checked). The bootstrap "
+                   "interval resamples the base points as if they were independent, so for a low-discrepancy design it is "
+                   "conservative - several times wider than the scatter across seeds (checked: never narrower). For an error bar "
+                   "as tight as the design's, run the study under a few seeds and take the spread of the estimates.\n\n", u0[0].first);
 }
 
 static void section_ishigami(vdoc *d)
@@ -137,6 +194,7 @@ static void section_ishigami(vdoc *d)
     for (size_t n = 1024; n <= 16384; n *= 4) ishigami_at(d, n, n == 16384);
     vdoc_printf(d, "\nThe bootstrap intervals narrow as N^-1/2 (about half as wide for four times the samples); at "
                    "N = 2^14 every analytic value lies inside its interval (checked).\n\n");
+    ishigami_seeds(d);
 }
 
 /* ---- B. V50 recovery ---- */
@@ -478,6 +536,7 @@ int main(int argc, char **argv)
     wt_init();
     vdoc_printf(&d, "## Studies: estimators and the seed's questions\n\n");
     section_ishigami(&d);
+    if (getenv("WT_VAL_STUDY_ONLY_A")) return vdoc_close(&d);
     section_v50(&d);
     section_designs(&d);
     section_calibration(&d);
