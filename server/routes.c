@@ -387,7 +387,7 @@ wtd_rc wtd_route_begin(wtd_app *app, wtd_req *req, long long declared_len, wtd_r
                            routes[r].path, r == RT_CALIBRATIONS ? " or text/csv" : "", ct);
             return WTD_DONE;
         }
-        const char *key = r == RT_JOBS ? req->header(req->conn, "Idempotency-Key") : NULL;
+        const char *key = r == RT_JOBS || r == RT_STUDIES ? req->header(req->conn, "Idempotency-Key") : NULL;
         if (key) {
             size_t kl = strlen(key);
             if (kl == 0 || kl > 255) {
@@ -967,7 +967,7 @@ wtd_rc wtd_route_finish(wtd_app *app, wtd_req *req, wtd_resp *resp)
     case RT_STUDIES:
         if (!app->studies) wtd_resp_error(resp, 404, "not-found", NULL, "this server runs no studies");
         else if (m == WTD_POST && req->late) wtd_resp_error(resp, 503, "shutting-down", NULL, "the server is shutting down");
-        else wtd_studies_route(app->studies, req->method, req->path, req->body, req->body_len, resp);
+        else wtd_studies_route(app->studies, req->method, req->path, req->body, req->body_len, req->idem_key, resp);
         return WTD_DONE;
     default:
         wtd_resp_error(resp, 404, "not-found", NULL, "no resource at %s", req->path);

@@ -142,8 +142,10 @@ typedef struct wtd_study_put_op { /* a study; strings borrowed until done */
     wtd_op op;
     int64_t now_ms;
     const char *study_json, *fingerprint;
+    const char *idem_key; /* the request's Idempotency-Key, or NULL (its fingerprint: fingerprint) */
     int64_t size;
-    int64_t study_id;   /* out: the new study (WTD_OK) or the live one of the fingerprint (EXISTING) */
+    int64_t study_id;   /* out: the new study (WTD_OK), the live one of the fingerprint (EXISTING),
+                           the key's study (KEY_REPLAY; KEY_MISMATCH: the key names another document) */
 } wtd_study_put_op;
 
 typedef struct wtd_study_dismiss_op {

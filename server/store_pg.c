@@ -266,8 +266,40 @@ static int insert_job(pg_store *s, wtd_submit_op *op, wtd_err *e)
     return 0;
 }
 
-/* A new study, or the live one with the same fingerprint (WTD_EXISTING). */
+/* The study of the Idempotency-Key (1 with op->err.rc KEY_REPLAY or KEY_MISMATCH), 0 none. */
+static int study_key_lookup(pg_store *s, wtd_study_put_op *op, wtd_err *e)
+{
+    PGresult *r;
+    const char *p[1] = {op->idem_key};
+    if (run(s->w, "SELECT fingerprint, study_id FROM study_keys WHERE key = $1", 1, p, &r, e)) return -1;
+    int hit = PQntuples(r) > 0;
+    if (hit) {
+        op->op.err.rc = strcmp(PQgetvalue(r, 0, 0), op->fingerprint) ? WTD_KEY_MISMATCH : WTD_KEY_REPLAY;
+        op->study_id = col_ll(r, 0, 1);
+    }
+    PQclear(r);
+    return hit;
+}
+
+static int apply_study_row(pg_store *s, wtd_study_put_op *op, wtd_err *e);
+
+/* A new study, or the live one with the same fingerprint (WTD_EXISTING), or the study of the
+ * Idempotency-Key; a new key is kept with the study it names. */
 static int apply_study_put(pg_store *s, wtd_study_put_op *op, wtd_err *e)
+{
+    int k = op->idem_key ? study_key_lookup(s, op, e) : 0;
+    if (k != 0) return k < 0 ? -1 : 0;
+    if (apply_study_row(s, op, e) != 0) return -1;
+    if (!op->idem_key) return 0;
+    char id[24], now[24];
+    const char *q[4] = {op->idem_key, op->fingerprint, num(id, op->study_id), num(now, op->now_ms)};
+    PGresult *r;
+    if (run(s->w, "INSERT INTO study_keys (key, fingerprint, study_id, created_ms) VALUES ($1, $2, $3, $4)", 4, q, &r, e)) return -1;
+    PQclear(r);
+    return 0;
+}
+
+static int apply_study_row(pg_store *s, wtd_study_put_op *op, wtd_err *e)
 {
     PGresult *r;
     const char *p[1] = {op->fingerprint};

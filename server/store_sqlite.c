@@ -40,7 +40,7 @@ enum {
     W_KEY_GET, W_KEY_PUT, W_HASH_GET, W_JOB_PUT, W_CASE_PUT, W_HASH_PUT, W_HASH_DEL, W_START, W_CLAIM,
     W_PROGRESS,
     W_FINISH, W_RESULT_PUT, W_PROV_PUT, W_STATUS_GET, W_DISMISS, W_REQUEUE, W_ARTIFACT_PUT, W_PROBE,
-    W_SERVER_START, W_JOB_STUDY, W_STUDY_FP, W_STUDY_PUT, W_STUDY_DISMISS, W_BEGIN, W_COMMIT, W_ROLLBACK, W_COUNT
+    W_SERVER_START, W_JOB_STUDY, W_STUDY_FP, W_STUDY_PUT, W_STUDY_DISMISS, W_STUDY_KEY_GET, W_STUDY_KEY_PUT, W_BEGIN, W_COMMIT, W_ROLLBACK, W_COUNT
 };
 static const char *const w_sql[W_COUNT] = {
     [W_KEY_GET] = "SELECT fingerprint, job_id FROM idempotency_keys WHERE key = ?1",
@@ -88,6 +88,8 @@ static const char *const w_sql[W_COUNT] = {
     [W_STUDY_FP] = "SELECT id FROM studies WHERE fingerprint = ?1 AND dismissed = 0",
     [W_STUDY_PUT] = "INSERT INTO studies (study_json, fingerprint, size, created_ms, updated_ms) VALUES (?1, ?2, ?3, ?4, ?4)",
     [W_STUDY_DISMISS] = "UPDATE studies SET dismissed = 1, updated_ms = ?2 WHERE id = ?1",
+    [W_STUDY_KEY_GET] = "SELECT fingerprint, study_id FROM study_keys WHERE key = ?1",
+    [W_STUDY_KEY_PUT] = "INSERT INTO study_keys (key, fingerprint, study_id, created_ms) VALUES (?1, ?2, ?3, ?4)",
     [W_BEGIN] = "BEGIN IMMEDIATE",
     [W_COMMIT] = "COMMIT",
     [W_ROLLBACK] = "ROLLBACK",
@@ -602,8 +604,47 @@ static int insert_job(sq_store *s, wtd_submit_op *op, sqlite3_int64 k)
     return run_stmt(st) == SQLITE_DONE ? 0 : -1;
 }
 
-/* A new study, or the live one with the same fingerprint (WTD_EXISTING). */
+static int apply_study_row(sq_store *s, wtd_study_put_op *op);
+
+/* The study of the Idempotency-Key (1 with op->err.rc KEY_REPLAY or KEY_MISMATCH), 0 none. */
+static int study_key_lookup(sq_store *s, wtd_study_put_op *op)
+{
+    sqlite3_stmt *st = s->ws[W_STUDY_KEY_GET];
+    bind_text(st, 1, op->idem_key);
+    int rc = sqlite3_step(st), hit = 0;
+    if (rc == SQLITE_ROW) {
+        int same = strcmp((const char *)sqlite3_column_text(st, 0), op->fingerprint) == 0;
+        op->study_id = sqlite3_column_int64(st, 1);
+        op->op.err.rc = same ? WTD_KEY_REPLAY : WTD_KEY_MISMATCH;
+        hit = 1;
+    }
+    sqlite3_reset(st);
+    sqlite3_clear_bindings(st);
+    return ok_rc(rc) ? hit : -1;
+}
+
+static int study_key_put(sq_store *s, wtd_study_put_op *op)
+{
+    sqlite3_stmt *st = s->ws[W_STUDY_KEY_PUT];
+    bind_text(st, 1, op->idem_key);
+    bind_text(st, 2, op->fingerprint);
+    sqlite3_bind_int64(st, 3, op->study_id);
+    sqlite3_bind_int64(st, 4, op->now_ms);
+    return run_stmt(st) == SQLITE_DONE ? 0 : -1;
+}
+
+/* A new study, or the live one with the same fingerprint (WTD_EXISTING), or the study of the
+ * Idempotency-Key; a new key is kept with the study it names. */
 static int apply_study_put(sq_store *s, wtd_study_put_op *op)
+{
+    int k = op->idem_key ? study_key_lookup(s, op) : 0;
+    if (k != 0) return k < 0 ? -1 : 0;
+    int put = apply_study_row(s, op);
+    if (put == 0 && op->idem_key) put = study_key_put(s, op);
+    return put;
+}
+
+static int apply_study_row(sq_store *s, wtd_study_put_op *op)
 {
     sqlite3_stmt *st = s->ws[W_STUDY_FP];
     bind_text(st, 1, op->fingerprint);

@@ -32,8 +32,10 @@ wtd_rc wtd_studies_start(wtd_studies *st, wtd_jobs *jobs, int queue_max, wtd_err
 void wtd_studies_stop(wtd_studies *st);
 void wtd_studies_free(wtd_studies *st);
 
-/* A request under /v1/studies: method (routes.h wtd_method), path, body; fills resp. */
-void wtd_studies_route(wtd_studies *st, int method, const char *path, const char *body, size_t body_len,
+/* A request under /v1/studies: method (routes.h wtd_method), path, body, the Idempotency-Key
+ * of a POST (NULL: none; routes.c checks its length and that no request with it is in
+ * progress); fills resp. */
+void wtd_studies_route(wtd_studies *st, int method, const char *path, const char *body, size_t body_len, const char *idem_key,
                        struct wtd_resp *resp);
 
 #endif

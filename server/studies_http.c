@@ -1,7 +1,9 @@
 /* studies_http.c - the study resources of wtd (DESIGN.md "Studies"):
  *
  *   POST   /v1/studies               study JSON -> 201 (Location: /v1/studies/ID), or 200 with the
- *                                    live study of the same document and solver version
+ *                                    live study of the same document and solver version; with an
+ *                                    Idempotency-Key: 200 with the key's study for the same
+ *                                    document, 422 idempotency-key-reused for another (as jobs)
  *   GET    /v1/studies               the studies, newest last
  *   GET    /v1/studies/ID            {id, status, progress, members: {total, accepted, running,
  *                                    succeeded, failed, dismissed}, design, created, links}
@@ -109,7 +111,7 @@ static void get_one(wtd_studies *st, int64_t id, int status, wtd_resp *resp)
     if (doc && status == 201) snprintf(resp->location, sizeof resp->location, "/v1/studies/%lld", (long long)id);
 }
 
-static void post_study(wtd_studies *st, const char *body, size_t len, wtd_resp *resp)
+static void post_study(wtd_studies *st, const char *body, size_t len, const char *idem_key, wtd_resp *resp)
 {
     wt_study *s = NULL;
     wt_error err;
@@ -132,9 +134,16 @@ static void post_study(wtd_studies *st, const char *body, size_t len, wtd_resp *
     op.now_ms = wtd_now_ms();
     op.study_json = text;
     op.fingerprint = fp;
+    op.idem_key = idem_key;
     op.size = (int64_t)wt_study_size(s);
     wtd_rc rc = text ? wtd_store_exec(st->store, &op.op) : WTD_ENOMEM;
     free(text);
+    if (rc == WTD_KEY_MISMATCH) {
+        wt_study_free(s);
+        wtd_resp_error(resp, 422, "idempotency-key-reused", NULL, "this Idempotency-Key was used with another study document");
+        return;
+    }
+    if (rc == WTD_KEY_REPLAY) rc = WTD_EXISTING;
     if (rc != WTD_OK && rc != WTD_EXISTING) {
         wt_study_free(s);
         store_failure(resp, &op.op.err);
@@ -303,7 +312,8 @@ static void table_or_analysis(wtd_studies *st, int64_t id, int sub, wtd_resp *re
     wt_study_free(s);
 }
 
-void wtd_studies_route(wtd_studies *st, int method, const char *path, const char *body, size_t body_len, wtd_resp *resp)
+void wtd_studies_route(wtd_studies *st, int method, const char *path, const char *body, size_t body_len, const char *idem_key,
+                       wtd_resp *resp)
 {
     int64_t id = 0;
     int sub = parse_path(path, &id);
@@ -313,7 +323,7 @@ void wtd_studies_route(wtd_studies *st, int method, const char *path, const char
         return;
     }
     const char *allow = sub == SUB_COLLECTION ? "GET, HEAD, POST" : sub == SUB_ONE ? "GET, HEAD, DELETE" : "GET, HEAD";
-    if (sub == SUB_COLLECTION && m == WTD_POST) post_study(st, body, body_len, resp);
+    if (sub == SUB_COLLECTION && m == WTD_POST) post_study(st, body, body_len, idem_key, resp);
     else if (sub == SUB_COLLECTION && m == WTD_GET) list_studies(st, resp);
     else if (sub == SUB_ONE && m == WTD_GET) get_one(st, id, 200, resp);
     else if (sub == SUB_ONE && m == WTD_DELETE) delete_study(st, id, resp);

@@ -133,4 +133,25 @@ except WtError as e:
 print("python client ok")
 PY
 check "wtclient.py: submit_study, wait_study, study_table, study_analysis, study_members, studies, errors" grep -qx "python client ok" "$T/py.out"
+# Idempotency-Key: the same key and document name the same study, another document is refused;
+# and v50 over outcomes that separate is a result (no fit, the bracket), not an error
+cat > "$T/sep.json" <<'J'
+{"base": {"projectile": {"diameter": "0.25 in", "mass": "1.04 g"}, "impact": {"velocity": "600 ft/s"},
+          "target": {"layers": [{"material": "gelatin-20", "thickness": "2 in"}]}, "outputs": ["penetration"]},
+ "variables": [{"path": "/impact/velocity", "range": ["100 ft/s", "1500 ft/s"], "count": 8}],
+ "design": {"kind": "grid"}, "responses": ["/penetration/outcome"],
+ "analyses": [{"kind": "v50", "response": "/penetration/outcome"}]}
+J
+code=$(http POST /v1/studies -H 'Content-Type: application/json' -H 'Idempotency-Key: sep-1' --data-binary @"$T/sep.json")
+is "$code" 201 "POST with an Idempotency-Key: 201"
+sep=$(jq -r .id "$T/body")
+code=$(http POST /v1/studies -H 'Content-Type: application/json' -H 'Idempotency-Key: sep-1' --data-binary @"$T/sep.json")
+is "$code:$(jq -r .id "$T/body")" "200:$sep" "the same key and document: 200, the same study"
+sed 's/"count": 8/"count": 9/' "$T/sep.json" > "$T/sep9.json"
+code=$(http POST /v1/studies -H 'Content-Type: application/json' -H 'Idempotency-Key: sep-1' --data-binary @"$T/sep9.json")
+is "$code:$(jq -r .error.code "$T/body")" 422:idempotency-key-reused "the same key with another document: 422 idempotency-key-reused"
+is "$(wait_study "$sep" 60)" succeeded "the separated grid's study succeeds"
+curl -s "$URL/v1/studies/$sep/analysis" > "$T/sep.out"
+check "... its v50 is fit none, complete separation, with the bracket, the variable and the event" \
+  jq -e '.analyses[0] | .fit == "none" and .separation == "complete" and (.bracket_mps | length) == 2 and .variable == "/impact/velocity" and .perforated.outcomes == ["perforated"]' "$T/sep.out"
 done_testing

@@ -512,15 +512,15 @@ static void section_ventricle(vdoc *d)
         if (isnan(first_perf) && out && !strcmp(out, "perforated")) first_perf = v;
     }
     const json_t *base = json_object_get(wt_study_document(s), "base");
-    double b_reach = lv_bisect(base, 300, 1600, 0), b_perf = lv_bisect(base, 300, 1600, 1);
+    double b_reach = lv_bisect(base, 200, 1600, 0), b_perf = lv_bisect(base, 200, 1600, 1);
     vdoc_printf(d, "### D3. The velocity window for the 3 mm cylinder to reach the left ventricle's cavity\n\n"
                    "`clients/examples/studies/lv-cylinder-window.json`: the 3 mm x 3 mm steel cylinder into the left-ventricle "
-                   "model (pericardium, free wall, cavity, septum), 6-DOF, 400 to 1600 ft/s in steps of %.0f ft/s; the response "
+                   "model (pericardium as a barrier layer, free wall, cavity, septum), 6-DOF, %.0f to %.0f ft/s in steps of %.0f ft/s; the response "
                    "`/penetration/layers` with `reduce: count` (regions entered) and the outcome. Checked against bisection of "
-                   "single runs over [300, 1600] ft/s to 1 ft/s.\n\n| | grid (first member) | bisection |\n|---|---|---|\n"
+                   "single runs over [200, 1600] ft/s to 1 ft/s.\n\n| | grid (first member) | bisection |\n|---|---|---|\n"
                    "| enters the cavity from | %.0f ft/s | %.0f ft/s |\n| perforates the heart from | %.0f ft/s | %.0f ft/s |\n\n"
                    "The fragment reaches the cavity without leaving the heart between about %.0f and %.0f ft/s (%.0f to %.0f m/s).\n\n",
-                step, first_reach, b_reach, first_perf, b_perf, b_reach, b_perf, b_reach * FPS, b_perf * FPS);
+                t->x[0] / FPS, t->x[t->n - 1] / FPS, step, first_reach, b_reach, first_perf, b_perf, b_reach, b_perf, b_reach * FPS, b_perf * FPS);
     CHECK(b_reach > first_reach - step && b_reach <= first_reach, "cavity entry: bisection %.0f ft/s within the grid's bracket (%.0f, %.0f]",
           b_reach, first_reach - step, first_reach);
     CHECK(b_perf > first_perf - step && b_perf <= first_perf, "perforation: bisection %.0f ft/s within the grid's bracket (%.0f, %.0f]",
