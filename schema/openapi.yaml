@@ -203,8 +203,13 @@ paths:
       description: |
         The study is validated (errors name the field by JSON pointer from the study's root, e.g.
         /variables/0/path), stored durably, and expanded lazily into member jobs on the normal
-        queue. The same document and solver version name the same live study (200).
+        queue. The same document and solver version name the same live study (200). An
+        Idempotency-Key used again with the same document returns the study that key made (200,
+        even once dismissed); with another document it is refused (422 idempotency-key-reused);
+        while the first request with that key is still being processed, 409.
       security: [{}, {bearer: []}]
+      parameters:
+        - {name: Idempotency-Key, in: header, required: false, schema: {type: string, maxLength: 255}}
       requestBody:
         required: true
         content:
@@ -215,10 +220,11 @@ paths:
           headers: {Location: {schema: {type: string}, description: /v1/studies/ID}}
           content: {application/json: {schema: {$ref: "#/components/schemas/StudyStatus"}}}
         "200":
-          description: the live study of this document
+          description: the live study of this document (or the study of this Idempotency-Key)
           content: {application/json: {schema: {$ref: "#/components/schemas/StudyStatus"}}}
         "400": {$ref: "#/components/responses/Error"}
         "401": {$ref: "#/components/responses/Error"}
+        "409": {$ref: "#/components/responses/Error"}
         "413": {$ref: "#/components/responses/Error"}
         "415": {$ref: "#/components/responses/Error"}
         "422": {$ref: "#/components/responses/Error"}
@@ -260,7 +266,7 @@ paths:
         Each analysis has its kind and numbers, or an error (code "biased" when failed members
         would bias it); "complete" is false while members are still to run.
       responses:
-        "200": {description: analyses, content: {application/json: {schema: {type: object}}}}
+        "200": {description: "analyses (schema/analysis.schema.json)", content: {application/json: {schema: {type: object}}}}
         "404": {$ref: "#/components/responses/Error"}
 components:
   securitySchemes:

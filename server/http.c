@@ -64,9 +64,31 @@ static const char *lookup_query(void *conn, const char *name)
     return MHD_lookup_connection_value(conn, MHD_GET_ARGUMENT_KIND, name);
 }
 
+static ssize_t stream_read(void *cls, uint64_t pos, char *buf, size_t max)
+{
+    (void)pos;
+    wtd_stream *s = cls;
+    long n = s->read(s, buf, max);
+    return n > 0 ? (ssize_t)n : n == 0 ? MHD_CONTENT_READER_END_OF_STREAM : MHD_CONTENT_READER_END_WITH_ERROR;
+}
+
+static void stream_release(void *cls)
+{
+    wtd_stream *s = cls;
+    s->release(s);
+}
+
 static enum MHD_Result send_resp(conn_ctx *x, wtd_resp *r)
 {
-    struct MHD_Response *res = MHD_create_response_from_buffer(r->len, r->body, MHD_RESPMEM_MUST_FREE);
+    struct MHD_Response *res;
+    if (r->stream) { /* chunked: the body is made as it is sent */
+        res = MHD_create_response_from_callback(MHD_SIZE_UNKNOWN, 64 * 1024, stream_read, r->stream, stream_release);
+        if (!res) r->stream->release(r->stream);
+        r->stream = NULL;
+        if (!res) return MHD_NO;
+    } else {
+        res = MHD_create_response_from_buffer(r->len, r->body, MHD_RESPMEM_MUST_FREE);
+    }
     if (!res) {
         free(r->body);
         r->body = NULL;
@@ -195,6 +217,7 @@ static void on_completed(void *cls, struct MHD_Connection *c, void **con_cls, en
     conn_ctx *x = *con_cls;
     if (!x) return;
     wtd_route_end(h->app, &x->req);
+    if (x->resp.stream) x->resp.stream->release(x->resp.stream);
     free(x->resp.body);
     wtd_buf_free(&x->body);
     free(x);

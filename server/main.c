@@ -84,7 +84,7 @@ int main(int argc, char **argv)
                           .finish_hook = wtd_studies_finish_hook, .hook_user = studies};
     wtd_jobs *jobs = NULL;
     if (wtd_jobs_start(&jc, store, eng, &metrics, &jobs, &err) != WTD_OK ||
-        wtd_studies_start(studies, jobs, cfg.queue_max, &err) != WTD_OK) {
+        wtd_studies_start(studies, jobs, cfg.queue_max, cfg.heartbeat_s, &err) != WTD_OK) {
         fprintf(stderr, "wtd: workers: %s\n", err.msg);
         wtd_jobs_stop(jobs, 0);
         wtd_studies_free(studies);

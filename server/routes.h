@@ -44,12 +44,21 @@ void wtd_app_destroy(wtd_app *app);
 
 enum wtd_method { WTD_GET, WTD_HEAD, WTD_POST, WTD_DELETE, WTD_OTHER };
 
+/* A body produced while it is sent (the member table of a large study): read fills at most max
+ * bytes of buf and returns how many, 0 at the end, -1 on failure (the connection is then
+ * closed); release frees it, whether or not it was read. */
+typedef struct wtd_stream {
+    long (*read)(struct wtd_stream *s, char *buf, size_t max);
+    void (*release)(struct wtd_stream *s);
+} wtd_stream;
+
 typedef struct wtd_resp {
     int status;
     const char *media;     /* Content-Type (static, or media_buf) */
     char media_buf[64];
     char *body;            /* malloc'd, owned by the response */
     size_t len;
+    wtd_stream *stream;    /* instead of body: sent chunked as it is read (owned), NULL none */
     char location[96];     /* Location header, "" for none */
     char allow[48];        /* Allow header (405), "" for none */
     int retry_after;       /* seconds, 0 for none */

@@ -260,6 +260,14 @@ typedef struct wtd_store_ops {
     wtd_rc (*study_counts)(wtd_store *s, int64_t id, long counts[WTD_STATE_COUNT], wtd_err *e);
     /* The members submitted, member order, with their result texts when with_results. */
     wtd_rc (*study_members)(wtd_store *s, int64_t id, int with_results, wtd_member_fn cb, void *user, wtd_err *e);
+    /* A page of them: member >= from, member order, at most limit; *n the rows passed to cb. */
+    wtd_rc (*study_members_page)(wtd_store *s, int64_t id, int64_t from, int limit, int with_results, wtd_member_fn cb,
+                                 void *user, int *n, wtd_err *e);
+    /* Claims, or renews, the expansion of study id for this node (config node) until now_ms plus
+     * the lease (config lease_s): WTD_OK when this node holds it, WTD_NOOP while another node's
+     * claim has not run out, so that one node at a time submits a study's members. A store of
+     * one node grants every claim. */
+    wtd_rc (*study_claim)(wtd_store *s, int64_t id, int64_t now_ms, wtd_err *e);
     /* The member jobs with job id > after, id order, at most limit (GET /v1/jobs?study=ID). */
     wtd_rc (*study_jobs)(wtd_store *s, int64_t id, int64_t after, int limit, wtd_job_fn cb, void *user, int *n,
                          wtd_err *e);

@@ -1161,24 +1161,70 @@ static wtd_rc pg_study_counts(wtd_store *base, int64_t id, long counts[WTD_STATE
     return WTD_OK;
 }
 
-static wtd_rc pg_study_members(wtd_store *base, int64_t id, int with_results, wtd_member_fn cb, void *user, wtd_err *e)
+static wtd_rc pg_study_members_page(wtd_store *base, int64_t id, int64_t from, int limit, int with_results, wtd_member_fn cb,
+                                    void *user, int *n, wtd_err *e)
 {
-    char b[24], w[24];
-    const char *p[2] = {num(b, id), num(w, with_results)};
+    char b[24], w[24], f[24], l[24];
+    const char *p[4] = {num(b, id), num(w, with_results), num(f, from), num(l, limit)};
     PGresult *r;
+    *n = 0;
     wtd_rc rc = query((pg_store *)base,
                       "SELECT j.member, j.id, j.status, CASE WHEN $2 <> 0 THEN r.result_json END, j.error_message "
-                      "FROM jobs j LEFT JOIN results r ON r.job_id = j.id WHERE j.study_id = $1 ORDER BY j.member",
-                      2, p, 0, &r, e);
+                      "FROM jobs j LEFT JOIN results r ON r.job_id = j.id WHERE j.study_id = $1 AND j.member >= $3 "
+                      "ORDER BY j.member LIMIT $4",
+                      4, p, 0, &r, e);
     if (rc != WTD_OK) return rc;
     for (int i = 0; i < PQntuples(r); i++) {
         wtd_member_row mr = {col_ll(r, i, 0), col_ll(r, i, 1), col_state(r, i, 2),
                              PQgetisnull(r, i, 3) ? NULL : PQgetvalue(r, i, 3),
                              PQgetisnull(r, i, 4) ? NULL : PQgetvalue(r, i, 4)};
+        (*n)++;
         if (cb(user, &mr)) break;
     }
     PQclear(r);
     return WTD_OK;
+}
+
+/* Every member, a page of 4096 at a time (a result of them all at once would sit in memory). */
+typedef struct page_last {
+    wtd_member_fn cb;
+    void *user;
+    int64_t last;
+    int stopped;
+} page_last;
+
+static int page_row(void *user, const wtd_member_row *m)
+{
+    page_last *pl = user;
+    pl->last = m->member;
+    return pl->stopped = pl->cb(pl->user, m);
+}
+
+static wtd_rc pg_study_members(wtd_store *base, int64_t id, int with_results, wtd_member_fn cb, void *user, wtd_err *e)
+{
+    enum { PAGE = 4096 };
+    page_last pl = {cb, user, -1, 0};
+    int n = PAGE;
+    wtd_rc rc = WTD_OK;
+    while (rc == WTD_OK && n == PAGE && !pl.stopped) rc = pg_study_members_page(base, id, pl.last + 1, PAGE, with_results, page_row, &pl, &n, e);
+    return rc;
+}
+
+/* The expansion of study id for this node: taken when free, held by this node, or its holder's
+ * lease ran out; renewed while held. */
+static wtd_rc pg_study_claim(wtd_store *base, int64_t id, int64_t now_ms, wtd_err *e)
+{
+    pg_store *s = (pg_store *)base;
+    char b[24], now[24];
+    const char *p[4] = {num(b, id), s->cfg.node, num(now, now_ms), s->lease_ms};
+    PGresult *r;
+    wtd_rc rc = query(s, "UPDATE studies SET expander = $2, expand_until_ms = $3::bigint + $4::bigint WHERE id = $1 "
+                         "AND (expander IS NULL OR expander = $2 OR expand_until_ms < $3::bigint) RETURNING id",
+                      4, p, 0, &r, e);
+    if (rc != WTD_OK) return rc;
+    int got = PQntuples(r) > 0;
+    PQclear(r);
+    return got ? WTD_OK : WTD_NOOP;
 }
 
 static wtd_rc pg_study_jobs(wtd_store *base, int64_t id, int64_t after, int limit, wtd_job_fn cb, void *user, int *n,
@@ -1230,6 +1276,8 @@ static const wtd_store_ops pg_ops = {
     .study_list = pg_study_list,
     .study_counts = pg_study_counts,
     .study_members = pg_study_members,
+    .study_members_page = pg_study_members_page,
+    .study_claim = pg_study_claim,
     .study_jobs = pg_study_jobs,
 };
 

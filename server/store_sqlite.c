@@ -96,7 +96,7 @@ static const char *const w_sql[W_COUNT] = {
 };
 
 enum { R_JOB, R_CASE, R_RESOLVED, R_RESULT, R_PROV, R_ARTIFACT, R_LIST, R_LIST_STATUS, R_COUNTS,
-       R_ACCEPTED, R_PROV_PARTS, R_STUDY, R_STUDY_LIST, R_STUDY_COUNTS, R_STUDY_MEMBERS, R_STUDY_JOBS, R_COUNT };
+       R_ACCEPTED, R_PROV_PARTS, R_STUDY, R_STUDY_LIST, R_STUDY_COUNTS, R_STUDY_MEMBERS, R_STUDY_PAGE, R_STUDY_JOBS, R_COUNT };
 #define JOB_COLS "id, status, progress, message, created_ms, started_ms, finished_ms, updated_ms, " \
                  "attempts, error_code, error_path, error_message, case_sha256, hash"
 static const char *const r_sql[R_COUNT] = {
@@ -117,6 +117,9 @@ static const char *const r_sql[R_COUNT] = {
                 "(SELECT count(*) FROM jobs WHERE study_id = ?1) FROM studies WHERE id = ?1",
     [R_STUDY_LIST] = "SELECT id FROM studies WHERE id > ?1 AND (?3 = 0 OR dismissed = 0) ORDER BY id LIMIT ?2",
     [R_STUDY_COUNTS] = "SELECT status, count(*) FROM jobs WHERE study_id = ?1 GROUP BY status",
+    [R_STUDY_PAGE] = "SELECT j.member, j.id, j.status, CASE WHEN ?2 THEN r.result_json END, j.error_message "
+                     "FROM jobs j LEFT JOIN results r ON r.job_id = j.id WHERE j.study_id = ?1 AND j.member >= ?3 "
+                     "ORDER BY j.member LIMIT ?4",
     [R_STUDY_MEMBERS] = "SELECT j.member, j.id, j.status, CASE WHEN ?2 THEN r.result_json END, j.error_message "
                         "FROM jobs j LEFT JOIN results r ON r.job_id = j.id WHERE j.study_id = ?1 ORDER BY j.member",
     [R_STUDY_JOBS] = "SELECT " JOB_COLS " FROM jobs WHERE study_id = ?3 AND id > ?1 ORDER BY id LIMIT ?2",
@@ -1260,6 +1263,37 @@ static wtd_rc sq_study_members(wtd_store *base, int64_t id, int with_results, wt
     return reader_put(s, r, st, rc, 0, e);
 }
 
+static wtd_rc sq_study_members_page(wtd_store *base, int64_t id, int64_t from, int limit, int with_results, wtd_member_fn cb,
+                                    void *user, int *n, wtd_err *e)
+{
+    sq_store *s = (sq_store *)base;
+    reader *r = reader_get(s);
+    sqlite3_stmt *st = r->st[R_STUDY_PAGE];
+    sqlite3_bind_int64(st, 1, id);
+    sqlite3_bind_int(st, 2, with_results);
+    sqlite3_bind_int64(st, 3, from);
+    sqlite3_bind_int(st, 4, limit);
+    int rc;
+    *n = 0;
+    while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+        wtd_member_row m = {sqlite3_column_int64(st, 0), sqlite3_column_int64(st, 1), state_of_text(sqlite3_column_text(st, 2)),
+                            (const char *)sqlite3_column_text(st, 3), (const char *)sqlite3_column_text(st, 4)};
+        (*n)++;
+        if (cb(user, &m)) {
+            rc = SQLITE_DONE;
+            break;
+        }
+    }
+    return reader_put(s, r, st, rc, 0, e);
+}
+
+/* One node a database file: its expander holds every study. */
+static wtd_rc sq_study_claim(wtd_store *base, int64_t id, int64_t now_ms, wtd_err *e)
+{
+    (void)base, (void)id, (void)now_ms, (void)e;
+    return WTD_OK;
+}
+
 static wtd_rc sq_study_jobs(wtd_store *base, int64_t id, int64_t after, int limit, wtd_job_fn cb, void *user, int *n,
                             wtd_err *e)
 {
@@ -1312,5 +1346,7 @@ const wtd_store_ops wtd_store_sqlite = {
     .study_list = sq_study_list,
     .study_counts = sq_study_counts,
     .study_members = sq_study_members,
+    .study_members_page = sq_study_members_page,
+    .study_claim = sq_study_claim,
     .study_jobs = sq_study_jobs,
 };

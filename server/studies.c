@@ -198,6 +198,28 @@ static int expand(wtd_studies *st, active *a)
     return posted;
 }
 
+static wtd_rc sync_members(wtd_studies *st, active *a, wtd_err *e);
+
+/* Claims or renews a's expansion lease when due (lock held; released around the store call).
+ * Taking it over from another node (or after a restart) first reads back what is submitted. */
+static void claim(wtd_studies *st, active *a)
+{
+    int64_t now = wtd_now_ms();
+    if (now < a->claim_at_ms) return;
+    a->claim_at_ms = now + st->renew_ms;
+    pthread_mutex_unlock(&st->mu);
+    wtd_err e;
+    wtd_rc rc = st->store->ops->study_claim ? st->store->ops->study_claim(st->store, a->id, now, &e) : WTD_OK;
+    pthread_mutex_lock(&st->mu);
+    if (rc == WTD_NOOP) a->need_sync = 1; /* another node expands it: what it submits is read back when taken over */
+    else if (rc != WTD_OK) fprintf(stderr, "wtd: study %lld: its expansion cannot be claimed now: %s\n", (long long)a->id, e.msg);
+    a->held = rc == WTD_OK;
+    if (a->held && a->need_sync && a->inflight == 0) {
+        if (sync_members(st, a, &e) == WTD_OK) a->need_sync = 0;
+        else fprintf(stderr, "wtd: study %lld: its members cannot be read back now: %s\n", (long long)a->id, e.msg);
+    }
+}
+
 static void *expander_main(void *arg)
 {
     wtd_studies *st = arg;
@@ -205,8 +227,11 @@ static void *expander_main(void *arg)
     pthread_mutex_lock(&st->mu);
     while (!st->stopping) {
         int posted = 0;
-        for (active *a = st->list; a && !st->stopping; a = a->link)
-            if (!a->dismissed && a->next < wt_study_size(a->s)) posted += expand(st, a);
+        for (active *a = st->list; a && !st->stopping; a = a->link) {
+            if (a->dismissed || a->next >= wt_study_size(a->s)) continue;
+            claim(st, a);
+            if (a->held && !a->need_sync) posted += expand(st, a);
+        }
         if (posted || st->stopping) continue;
         struct timespec ts;
         clock_gettime(CLOCK_REALTIME, &ts);
@@ -334,6 +359,26 @@ static int restart_member(void *user, const wtd_member_row *m)
     return 0;
 }
 
+/* Reads back the members of a already submitted (by this node before a restart, or by the node
+ * it takes the study over from) and sets the cursor after them (lock held). */
+static wtd_rc sync_members(wtd_studies *st, active *a, wtd_err *e)
+{
+    free(a->have);
+    a->have = NULL;
+    restart r = {st, a, 0, 0};
+    wtd_rc rc = st->store->ops->study_members(st->store, a->id, 0, restart_member, &r, e);
+    wt_study_cursor_free(a->cur);
+    a->cur = NULL;
+    a->next = 0;
+    if (rc == WTD_OK && r.prefix == r.n) { /* no holes: go on after the last */
+        free(a->have);
+        a->have = NULL;
+        a->next = r.n;
+    }
+    if (wt_study_cursor_create(a->s, a->next, &a->cur) != WT_OK) return wtd_fail(e, WTD_ENOMEM, "out of memory");
+    return rc;
+}
+
 static wtd_rc load_study(wtd_studies *st, int64_t id, wtd_err *e)
 {
     wtd_study_row row;
@@ -350,24 +395,12 @@ static wtd_rc load_study(wtd_studies *st, int64_t id, wtd_err *e)
         wt_study_free(s);
         return wtd_fail(e, WTD_ENOMEM, "out of memory loading study %lld", (long long)id);
     }
-    restart r = {st, a, 0, 0};
+    a->need_sync = 1; /* its members are read back once its lease is held */
     pthread_mutex_lock(&st->mu);
-    rc = st->store->ops->study_members(st->store, id, 0, restart_member, &r, e);
-    if (rc == WTD_OK && r.prefix == r.n) { /* no holes: go on after the last */
-        free(a->have);
-        a->have = NULL;
-        wt_study_cursor_free(a->cur);
-        a->cur = NULL;
-        if (wt_study_cursor_create(s, r.n, &a->cur) != WT_OK) rc = wtd_fail(e, WTD_ENOMEM, "out of memory");
-        a->next = r.n;
-    }
-    if (rc == WTD_OK) {
-        a->link = st->list;
-        st->list = a;
-    }
+    a->link = st->list;
+    st->list = a;
     pthread_mutex_unlock(&st->mu);
-    if (rc != WTD_OK) active_free(a);
-    return rc;
+    return WTD_OK;
 }
 
 typedef struct id_list {
@@ -396,14 +429,16 @@ wtd_rc wtd_studies_create(wtd_store *store, const wtd_engine *eng, wtd_studies *
     st->store = store;
     st->eng = eng;
     pthread_mutex_init(&st->mu, NULL);
+    pthread_mutex_init(&st->analysis_mu, NULL);
     pthread_cond_init(&st->wake, NULL);
     *out = st;
     return WTD_OK;
 }
 
-wtd_rc wtd_studies_start(wtd_studies *st, wtd_jobs *jobs, int queue_max, wtd_err *e)
+wtd_rc wtd_studies_start(wtd_studies *st, wtd_jobs *jobs, int queue_max, double renew_s, wtd_err *e)
 {
     st->jobs = jobs;
+    st->renew_ms = renew_s > 0 ? (int64_t)(renew_s * 1000) : 5000;
     st->room = queue_max / 2 > 0 ? queue_max / 2 : 1;
     if (!st->store->ops->study_list) return WTD_OK; /* a backend without studies */
     id_list l = {0};
@@ -444,6 +479,7 @@ void wtd_studies_free(wtd_studies *st)
     }
     free(st->map);
     pthread_cond_destroy(&st->wake);
+    pthread_mutex_destroy(&st->analysis_mu);
     pthread_mutex_destroy(&st->mu);
     free(st);
 }

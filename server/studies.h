@@ -6,7 +6,10 @@
  * Durability: the study row is written before the 201; each member's job is inserted with its
  * (study, member) in one transaction, one job a member (a unique index), so after a crash the
  * expander resumes with the members not yet submitted and the queue with the jobs not yet
- * done: every member runs to completion once. A member's result row keeps its responses only,
+ * done: every member runs to completion once. On a shared store each node loads the live
+ * studies at its start, and one node at a time expands a study: the one holding its lease
+ * (store op study_claim, renewed while it expands); another node takes a study over once the
+ * lease has run out, after reading back the members already submitted. A member's result row keeps its responses only,
  * unless the study asks for whole results ("keep_results": true).
  */
 #ifndef WTD_STUDIES_H
@@ -26,8 +29,9 @@ wtd_rc wtd_studies_create(wtd_store *store, const wtd_engine *eng, wtd_studies *
 /* The jobs' finish hook (wtd_jobs_config.finish_hook, user: the wtd_studies). */
 char *wtd_studies_finish_hook(void *user, int64_t job_id, char *result);
 /* Loads the live studies of the store and starts the expander. queue_max: the queue's size
- * (the expander keeps at most half of it for study members). */
-wtd_rc wtd_studies_start(wtd_studies *st, wtd_jobs *jobs, int queue_max, wtd_err *e);
+ * (the expander keeps at most half of it for study members); renew_s: how often the expander
+ * renews the lease on the studies it expands (the store's heartbeat, shorter than its lease). */
+wtd_rc wtd_studies_start(wtd_studies *st, wtd_jobs *jobs, int queue_max, double renew_s, wtd_err *e);
 /* Stops the expander (members not submitted stay for the next start). NULL is fine. */
 void wtd_studies_stop(wtd_studies *st);
 void wtd_studies_free(wtd_studies *st);

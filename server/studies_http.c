@@ -11,8 +11,11 @@
  *   GET    /v1/studies/ID/table.csv  the member table (member, job, status, inputs, responses)
  *   GET    /v1/studies/ID/analysis   the analyses so far (include/wt/study.h)
  *
- * The table and the analysis are built from the members' stored responses (or whole results)
- * with the library's own table, so they are those of `wt study` for the same document.
+ * The table is streamed (chunked) a page of members at a time from the store, the inputs of
+ * the members in between from the study's cursor, so a million-member table never sits in
+ * memory. The analysis is made from the members' stored responses (or whole results) in one
+ * pass into the library's own table (its columns: about 8 bytes an input and a response a
+ * member), one analysis at a time, so it is that of `wt study` for the same document.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -210,7 +213,6 @@ typedef struct filler {
     wt_study_table *t;
     wt_study_cursor *cur;
     const wt_study *s;
-    int64_t *jobs;
     size_t at; /* members whose inputs the table holds */
     wt_member_status rest; /* status of the members not submitted */
 } filler;
@@ -225,11 +227,27 @@ static void fill_until(filler *f, size_t end)
     }
 }
 
+/* A member's responses from its stored result: {"study", "member", "responses"} or a whole
+ * result (kept, or finished on a node that did not expand it). */
+static void stored_values(const wt_study *s, const char *result_json, wt_study_value *y)
+{
+    json_t *doc = result_json ? json_loads(result_json, 0, NULL) : NULL;
+    json_t *resp = json_object_get(doc, "responses");
+    if (json_is_array(resp) && json_object_get(doc, "member")) wt_study_values_from_json(s, resp, y);
+    else wt_study_responses(s, doc, y);
+    json_decref(doc);
+}
+
+static wt_member_status member_status(wtd_state st)
+{
+    static const wt_member_status of[] = {WT_MEMBER_PENDING, WT_MEMBER_RUNNING, WT_MEMBER_SUCCEEDED, WT_MEMBER_FAILED,
+                                          WT_MEMBER_DISMISSED};
+    return (unsigned)st < 5 ? of[st] : WT_MEMBER_PENDING;
+}
+
 static int fill_member(void *user, const wtd_member_row *m)
 {
     filler *f = user;
-    static const wt_member_status of[] = {WT_MEMBER_PENDING, WT_MEMBER_RUNNING, WT_MEMBER_SUCCEEDED, WT_MEMBER_FAILED,
-                                          WT_MEMBER_DISMISSED};
     size_t i = (size_t)m->member, at;
     double x[256];
     if (i >= wt_study_size(f->s) || i < f->at) return 0;
@@ -237,19 +255,14 @@ static int fill_member(void *user, const wtd_member_row *m)
     if (!wt_study_cursor_next(f->cur, &at, x)) return 0;
     f->at = at + 1;
     wt_study_value y[64];
-    json_t *doc = m->result_json ? json_loads(m->result_json, 0, NULL) : NULL;
-    json_t *resp = json_object_get(doc, "responses");
-    if (json_is_array(resp) && json_object_get(doc, "member")) wt_study_values_from_json(f->s, resp, y);
-    else wt_study_responses(f->s, doc, y); /* a whole result (kept, or finished before the restart's map) */
-    json_decref(doc);
-    wt_member_status ms = (unsigned)m->status < 5 ? of[m->status] : WT_MEMBER_PENDING;
+    wt_member_status ms = member_status(m->status);
+    if (ms == WT_MEMBER_SUCCEEDED) stored_values(f->s, m->result_json, y);
     wt_study_table_set(f->t, i, ms, x, ms == WT_MEMBER_SUCCEEDED ? y : NULL);
-    f->jobs[i] = m->job_id;
     return 0;
 }
 
-/* The study's table from its stored members; *jobs (malloc'd) the job of each member (0 none). */
-static wtd_rc load_table(wtd_studies *st, int64_t id, wt_study **s, wt_study_table **t, int64_t **jobs, wtd_err *e)
+/* The study's table from its stored members. */
+static wtd_rc load_table(wtd_studies *st, int64_t id, wt_study **s, wt_study_table **t, wtd_err *e)
 {
     wtd_study_row row;
     wtd_rc rc = st->store->ops->study_get(st->store, id, &row, e);
@@ -258,17 +271,14 @@ static wtd_rc load_table(wtd_studies *st, int64_t id, wt_study **s, wt_study_tab
     wt_error_clear(&err);
     *s = NULL;
     *t = NULL;
-    *jobs = NULL;
     if (wt_study_parse(row.study_json, strlen(row.study_json), s, &err) != WT_OK) rc = wtd_fail(e, WTD_EINVAL, "the stored study does not parse: %s", err.message);
     free(row.study_json);
     filler f = {0};
-    if (rc == WTD_OK && (wt_study_table_create(*s, t) != WT_OK || wt_study_cursor_create(*s, 0, &f.cur) != WT_OK ||
-                         !(*jobs = calloc(wt_study_size(*s) + 1, sizeof **jobs))))
+    if (rc == WTD_OK && (wt_study_table_create(*s, t) != WT_OK || wt_study_cursor_create(*s, 0, &f.cur) != WT_OK))
         rc = wtd_fail(e, WTD_ENOMEM, "out of memory for the member table");
     if (rc == WTD_OK) {
         f.t = *t;
         f.s = *s;
-        f.jobs = *jobs;
         f.rest = row.dismissed ? WT_MEMBER_DISMISSED : WT_MEMBER_PENDING;
         rc = st->store->ops->study_members(st->store, id, 1, fill_member, &f, e);
         fill_until(&f, wt_study_size(*s));
@@ -277,39 +287,158 @@ static wtd_rc load_table(wtd_studies *st, int64_t id, wt_study **s, wt_study_tab
     return rc;
 }
 
-static void table_or_analysis(wtd_studies *st, int64_t id, int sub, wtd_resp *resp)
+static void analysis(wtd_studies *st, int64_t id, wtd_resp *resp)
 {
     wt_study *s = NULL;
     wt_study_table *t = NULL;
-    int64_t *jobs = NULL;
     wtd_err e;
-    wtd_rc rc = load_table(st, id, &s, &t, &jobs, &e);
+    pthread_mutex_lock(&st->analysis_mu); /* one table in memory at a time */
+    wtd_rc rc = load_table(st, id, &s, &t, &e);
+    json_t *doc = rc == WTD_OK ? wt_study_analyze(t) : NULL;
+    wt_study_table_free(t);
+    pthread_mutex_unlock(&st->analysis_mu);
     if (rc == WTD_NOTFOUND) wtd_resp_error(resp, 404, "not-found", NULL, "no study %lld", (long long)id);
     else if (rc != WTD_OK) store_failure(resp, &e);
-    else if (sub == SUB_ANALYSIS) resp_json(resp, 200, wt_study_analyze(t));
-    else {
-        char *buf = NULL, job[24];
-        size_t len = 0;
-        FILE *m = open_memstream(&buf, &len);
-        if (m) {
-            wt_study_csv_header(s, m);
-            for (size_t i = 0; i < wt_study_size(s); i++) {
-                snprintf(job, sizeof job, "%lld", (long long)jobs[i]);
-                wt_study_csv_row(t, i, jobs[i] ? job : "", m);
-            }
-            fclose(m);
-        }
-        if (!buf) wtd_resp_error(resp, 503, "out-of-memory", NULL, "out of memory writing the table");
-        else {
-            resp->status = 200;
-            resp->media = "text/csv";
-            resp->body = buf;
-            resp->len = len;
-        }
-    }
-    free(jobs);
-    wt_study_table_free(t);
+    else resp_json(resp, 200, doc);
     wt_study_free(s);
+}
+
+/* ---- the member table, streamed ---- */
+
+#define PAGE 1024
+
+typedef struct page_row {
+    int64_t member, job;
+    wt_member_status status;
+    wt_study_value *y; /* n_responses of them */
+} page_row;
+
+typedef struct table_stream {
+    wtd_stream base;
+    wtd_studies *st;
+    int64_t id;
+    wt_study *s;
+    wt_study_cursor *cur;
+    wt_member_status rest; /* members not submitted: accepted, or dismissed */
+    size_t at;             /* the next member to write */
+    page_row *rows;        /* the page read from the store */
+    wt_study_value *values; /* PAGE * n_responses */
+    int n_rows;
+    char *buf;             /* the rows made and not yet sent */
+    size_t len, off;
+    int header_done;
+} table_stream;
+
+static int page_member(void *user, const wtd_member_row *m)
+{
+    table_stream *ts = user;
+    page_row *r = &ts->rows[ts->n_rows++];
+    r->member = m->member;
+    r->job = m->job_id;
+    r->status = member_status(m->status);
+    if (r->status == WT_MEMBER_SUCCEEDED) stored_values(ts->s, m->result_json, r->y);
+    return 0;
+}
+
+/* The next page of rows into ts->buf: 0, or -1 on a store failure. */
+static int next_page(table_stream *ts)
+{
+    size_t size = wt_study_size(ts->s), end;
+    FILE *f = open_memstream(&ts->buf, &ts->len);
+    if (!f) return -1;
+    ts->off = 0;
+    if (!ts->header_done) {
+        wt_study_csv_header(ts->s, f);
+        ts->header_done = 1;
+    }
+    int n = 0;
+    wtd_err e;
+    ts->n_rows = 0;
+    if (ts->at < size &&
+        ts->st->store->ops->study_members_page(ts->st->store, ts->id, (int64_t)ts->at, PAGE, 1, page_member, ts, &n, &e) != WTD_OK) {
+        fclose(f);
+        fprintf(stderr, "wtd: study %lld: the member table stopped at member %zu: %s\n", (long long)ts->id, ts->at, e.msg);
+        return -1;
+    }
+    /* a full page ends at its last member; a short one holds every stored member left */
+    end = ts->n_rows == PAGE ? (size_t)ts->rows[PAGE - 1].member + 1 : ts->at + PAGE < size ? ts->at + PAGE : size;
+    if (ts->n_rows && (size_t)ts->rows[ts->n_rows - 1].member + 1 > end) end = (size_t)ts->rows[ts->n_rows - 1].member + 1;
+    double x[256];
+    size_t i;
+    int k = 0;
+    char job[24];
+    while (ts->at < end && wt_study_cursor_next(ts->cur, &i, x)) {
+        while (k < ts->n_rows && ts->rows[k].member < (int64_t)i) k++;
+        page_row *r = k < ts->n_rows && ts->rows[k].member == (int64_t)i ? &ts->rows[k] : NULL;
+        if (r) snprintf(job, sizeof job, "%lld", (long long)r->job);
+        wt_study_csv_member(ts->s, i, r ? job : "", r ? r->status : ts->rest, x, r && r->status == WT_MEMBER_SUCCEEDED ? r->y : NULL, f);
+        ts->at = i + 1;
+    }
+    if (ts->at < end) ts->at = size; /* the cursor ended early: nothing more to write */
+    return fclose(f) == 0 ? 0 : -1;
+}
+
+static long table_read(wtd_stream *base, char *out, size_t max)
+{
+    table_stream *ts = (table_stream *)base;
+    while (ts->off == ts->len) {
+        free(ts->buf);
+        ts->buf = NULL;
+        ts->len = ts->off = 0;
+        if (ts->header_done && ts->at >= wt_study_size(ts->s)) return 0;
+        if (next_page(ts) != 0) return -1;
+    }
+    size_t n = ts->len - ts->off < max ? ts->len - ts->off : max;
+    memcpy(out, ts->buf + ts->off, n);
+    ts->off += n;
+    return (long)n;
+}
+
+static void table_release(wtd_stream *base)
+{
+    table_stream *ts = (table_stream *)base;
+    free(ts->buf);
+    free(ts->rows);
+    free(ts->values);
+    wt_study_cursor_free(ts->cur);
+    wt_study_free(ts->s);
+    free(ts);
+}
+
+static void table(wtd_studies *st, int64_t id, wtd_resp *resp)
+{
+    wtd_study_row row;
+    wtd_err e;
+    wtd_rc rc = st->store->ops->study_get(st->store, id, &row, &e);
+    if (rc == WTD_NOTFOUND) {
+        wtd_resp_error(resp, 404, "not-found", NULL, "no study %lld", (long long)id);
+        return;
+    }
+    if (rc != WTD_OK) {
+        store_failure(resp, &e);
+        return;
+    }
+    table_stream *ts = calloc(1, sizeof *ts);
+    wt_error err;
+    wt_error_clear(&err);
+    int ok = ts && wt_study_parse(row.study_json, strlen(row.study_json), &ts->s, &err) == WT_OK &&
+             wt_study_cursor_create(ts->s, 0, &ts->cur) == WT_OK && (ts->rows = malloc(PAGE * sizeof *ts->rows)) &&
+             (ts->values = malloc(PAGE * (wt_study_n_responses(ts->s) + 1) * sizeof *ts->values));
+    for (size_t k = 0; ok && k < PAGE; k++) ts->rows[k].y = ts->values + k * wt_study_n_responses(ts->s);
+    free(row.study_json);
+    if (!ok) {
+        if (ts) table_release(&ts->base);
+        wtd_resp_error(resp, 503, "out-of-memory", NULL, "the member table cannot be made now");
+        return;
+    }
+    ts->base.read = table_read;
+    ts->base.release = table_release;
+    ts->st = st;
+    ts->id = id;
+    ts->rest = row.dismissed ? WT_MEMBER_DISMISSED : WT_MEMBER_PENDING;
+    resp->status = 200;
+    resp->media = "text/csv";
+    resp->stream = &ts->base;
 }
 
 void wtd_studies_route(wtd_studies *st, int method, const char *path, const char *body, size_t body_len, const char *idem_key,
@@ -327,7 +456,8 @@ void wtd_studies_route(wtd_studies *st, int method, const char *path, const char
     else if (sub == SUB_COLLECTION && m == WTD_GET) list_studies(st, resp);
     else if (sub == SUB_ONE && m == WTD_GET) get_one(st, id, 200, resp);
     else if (sub == SUB_ONE && m == WTD_DELETE) delete_study(st, id, resp);
-    else if ((sub == SUB_TABLE || sub == SUB_ANALYSIS) && m == WTD_GET) table_or_analysis(st, id, sub, resp);
+    else if (sub == SUB_TABLE && m == WTD_GET) table(st, id, resp);
+    else if (sub == SUB_ANALYSIS && m == WTD_GET) analysis(st, id, resp);
     else {
         wtd_resp_error(resp, 405, "method-not-allowed", NULL, "%s takes %s", path, allow);
         snprintf(resp->allow, sizeof resp->allow, "%s", allow);

@@ -18,6 +18,9 @@ typedef struct active {
     unsigned char *have;  /* after a restart with holes: members already submitted (else NULL) */
     int dismissed;
     int inflight;         /* submissions posted, not yet committed */
+    int held;             /* this node holds the study's expansion lease */
+    int need_sync;        /* the members submitted must be read back from the store before expanding */
+    int64_t claim_at_ms;  /* when to claim (or renew) the lease next */
     struct active *link;
 } active;
 
@@ -32,6 +35,8 @@ struct wtd_studies {
     const wtd_engine *eng;
     wtd_jobs *jobs;
     int room;              /* queue places the expander may fill */
+    int64_t renew_ms;      /* the expansion lease is renewed this often */
+    pthread_mutex_t analysis_mu; /* one analysis at a time (each holds its study's table) */
     pthread_mutex_t mu;    /* everything below */
     pthread_cond_t wake;
     active *list;

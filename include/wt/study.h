@@ -104,6 +104,10 @@ void wt_study_table_counts(const wt_study_table *t, size_t counts[5]);
  * may be NULL or "" (a local run). */
 void wt_study_csv_header(const wt_study *s, FILE *f);
 void wt_study_csv_row(const wt_study_table *t, size_t i, const char *job, FILE *f);
+/* The same row from member i's status, inputs x and responses y (NULL: none) without a table
+ * (a table streamed a page at a time): a text response as text, a number with 17 digits. */
+void wt_study_csv_member(const wt_study *s, size_t i, const char *job, wt_member_status st, const double *x, const wt_study_value *y,
+                         FILE *f);
 /* Reads a table written by wt_study_csv_* back into t (for --resume): rows whose inputs differ
  * from the study's are an error (the table is another study's). *done counts the rows read. */
 wt_status wt_study_table_load_csv(wt_study_table *t, const char *text, size_t len, size_t *done, wt_error *err);

@@ -168,6 +168,24 @@ void wt_study_csv_row(const wt_study_table *t, size_t i, const char *job, FILE *
     fputc('\n', f);
 }
 
+void wt_study_csv_member(const wt_study *s, size_t i, const char *job, wt_member_status st, const double *x, const wt_study_value *y,
+                         FILE *f)
+{
+    fprintf(f, "%zu,", i);
+    csv_field(f, job ? job : "");
+    fprintf(f, ",%s", wt_member_status_name(st));
+    for (size_t j = 0; j < s->n_inputs; j++) csv_number(f, x[j]);
+    for (size_t k = 0; k < s->n_responses; k++) {
+        if (y && y[k].text[0]) {
+            fputc(',', f);
+            csv_field(f, y[k].text);
+        } else {
+            csv_number(f, y ? y[k].num : NAN);
+        }
+    }
+    fputc('\n', f);
+}
+
 /* A cell as a number (empty: NaN); 0 when it is not one. */
 static int cell_number(const char *c, double *v)
 {
