@@ -20,6 +20,9 @@
 #include "util.h"
 
 #define MAX_INPUTS 256
+/* Submissions posted to the store and not yet committed, at most: each holds its member's
+ * parsed case, so a slow store (PostgreSQL, a round trip a batch) cannot pile them up. */
+#define MAX_INFLIGHT 256
 
 /* ---- the map of members submitted and not finished: job id -> (study, member) ---- */
 
@@ -176,7 +179,8 @@ static int expand(wtd_studies *st, active *a)
     int posted = 0;
     double x[MAX_INPUTS];
     size_t i;
-    while (!st->stopping && st->inflight + wtd_jobs_queued(st->jobs) < st->room && wtd_jobs_reserve(st->jobs)) {
+    while (!st->stopping && st->inflight < MAX_INFLIGHT && st->inflight + wtd_jobs_queued(st->jobs) < st->room &&
+           wtd_jobs_reserve(st->jobs)) {
         if (!next_member(a, &i, x)) {
             wtd_jobs_release(st->jobs);
             break;

@@ -3,20 +3,28 @@
 # idempotent repost), the members expanded into jobs and run, GET /v1/studies/ID counts, the
 # member table and analysis equal to `wt study` for the same document, GET /v1/jobs?study=ID,
 # DELETE stopping a study, and kill -9 in the middle of a study: after a restart every member is
-# done once and the analysis equals that of an uninterrupted run.
+# done once and the analysis equals that of an uninterrupted run. On PostgreSQL (WT_STORE=
+# postgresql) the studies have 4000 members (WT_STUDY_MEMBERS; 20000 on SQLite) and a second
+# node on the same store, started while the first expands a study, must leave that study to it
+# (the expansion lease): every member is still submitted once.
 . tests/service/lib.sh
 WT=$WT_BIN/wt
+if [ "$WT_STORE" = postgresql ]; then N=${WT_STUDY_MEMBERS:-4000}; else N=${WT_STUDY_MEMBERS:-20000}; fi
+# shared store: short leases, so that a node taking a study over does so within seconds
+LEASE=
+[ "$WT_STORE" != postgresql ] || LEASE="--node a --lease 2 --heartbeat 0.4 --sweep 0.3"
 
 cat > "$T/s.json" <<'J'
 {"base": {"projectile": {"diameter": "0.25 in", "mass": "1.04 g"}, "impact": {"velocity": "600 ft/s"},
           "target": {"layers": [{"material": "gelatin-20", "thickness": "2 in"}]}, "outputs": ["penetration"]},
  "variables": [{"path": "/impact/velocity", "distribution": {"kind": "uniform", "low": "300 ft/s", "high": "900 ft/s"}},
                {"path": "/target/layers/0/thickness", "distribution": {"kind": "normal", "mean": "2 in", "sd": "0.2 in"}}],
- "design": {"kind": "lhs", "samples": 20000, "seed": 4},
+ "design": {"kind": "lhs", "samples": NMEMBERS, "seed": 4},
  "responses": ["/penetration/outcome", "/penetration/depth_m"],
  "analyses": [{"kind": "v50", "response": "/penetration/outcome"}, {"kind": "statistics", "response": "/penetration/depth_m"},
               {"kind": "probability", "response": "/penetration/outcome", "equals": "perforated"}]}
 J
+sed -i "s/NMEMBERS/$N/" "$T/s.json"
 # wait_study ID SECONDS: until the study is done; prints its status
 wait_study() {
     end=$(( $(date +%s) + $2 ))
@@ -31,7 +39,8 @@ wait_study() {
 cut -d, -f1,3- "$T/cli.csv" > "$T/cli.nojob.csv"
 
 DB=$T/st.db
-start_wtd "$DB" --workers 2 || { not_ok "wtd starts"; exit 1; }
+# shellcheck disable=SC2086
+start_wtd "$DB" --workers 2 $LEASE || { not_ok "wtd starts"; exit 1; }
 sed 's|/impact/velocity", "distribution"|/impact/velocty", "distribution"|' "$T/s.json" > "$T/bad.json"
 code=$(http POST /v1/studies -H 'Content-Type: application/json' --data-binary @"$T/bad.json")
 is "$code" 422 "a pointer naming no case field: 422"
@@ -42,17 +51,17 @@ is "$code" 400 "malformed JSON: 400"
 code=$(http POST /v1/studies -H 'Content-Type: application/json' --data-binary @"$T/s.json")
 is "$code" 201 "POST /v1/studies: 201"
 is "$(header Location)" /v1/studies/1 "... Location: /v1/studies/1"
-is "$(jq -r '.members.total' "$T/body")" 20000 "... 20000 members"
+is "$(jq -r '.members.total' "$T/body")" "$N" "... $N members"
 code=$(http POST /v1/studies -H 'Content-Type: application/json' --data-binary @"$T/s.json")
 is "$code" 200 "the same study again: 200 (idempotent)"
 is "$(jq -r .id "$T/body")" 1 "... naming study 1"
 is "$(wait_study 1 120)" succeeded "the study succeeds"
-is "$(curl -s "$URL/v1/studies/1" | jq -c '[.progress, .members.succeeded, .members.failed]')" "[100,20000,0]" \
-   "GET /v1/studies/1: progress 100, 20000 succeeded"
+is "$(curl -s "$URL/v1/studies/1" | jq -c '[.progress, .members.succeeded, .members.failed]')" "[100,$N,0]" \
+   "GET /v1/studies/1: progress 100, $N succeeded"
 curl -s "$URL/v1/studies/1/table.csv" > "$T/srv.csv"
 cut -d, -f1,3- "$T/srv.csv" > "$T/srv.nojob.csv"
 check "the member table equals wt study's (but for the job column)" cmp -s "$T/cli.nojob.csv" "$T/srv.nojob.csv"
-check "each member has its own job" sh -c "cut -d, -f2 $T/srv.csv | sed 1d | sort -u | wc -l | grep -qx 20000"
+check "each member has its own job" sh -c "cut -d, -f2 $T/srv.csv | sed 1d | sort -u | wc -l | grep -qx $N"
 curl -s "$URL/v1/studies/1/analysis" > "$T/srv.json"
 check "the analysis equals wt study's" sh -c "jq -S .analyses $T/srv.json > $T/a1 && jq -S .analyses $T/cli.json > $T/a2 && cmp -s $T/a1 $T/a2"
 code=$(http GET "/v1/jobs?study=1&limit=3")
@@ -65,7 +74,7 @@ code=$(http PUT /v1/studies/1)
 is "$code" 405 "PUT /v1/studies/1: 405"
 
 # DELETE: a large study stops expanding and its members not done are dismissed
-sed 's/"samples": 20000, "seed": 4/"samples": 1000000, "seed": 8/' "$T/s.json" > "$T/big.json"
+sed "s/\"samples\": $N, \"seed\": 4/\"samples\": 1000000, \"seed\": 8/" "$T/s.json" > "$T/big.json"
 code=$(http POST /v1/studies -H 'Content-Type: application/json' --data-binary @"$T/big.json")
 is "$code" 201 "a 1,000,000-member study is accepted"
 rss=$(ps -o rss= -p "$WTD_PID")
@@ -73,7 +82,8 @@ check "... and expanded lazily: wtd's resident memory ${rss} KiB < 100 MiB" [ "$
 sleep 1
 code=$(http DELETE /v1/studies/2)
 is "$code:$(jq -r .status "$T/body")" 200:dismissed "DELETE /v1/studies/2: dismissed"
-sleep 0.5
+i=0
+while [ $i -lt 100 ] && [ "$(curl -s "$URL/v1/studies/2" | jq '.members.accepted + .members.running')" -gt 0 ]; do sleep 0.1; i=$((i + 1)); done
 left=$(curl -s "$URL/v1/studies/2" | jq '.members.accepted + .members.running')
 is "$left" 0 "... no member of it waits or runs any more"
 
@@ -83,16 +93,17 @@ sed 's/"seed": 4/"seed": 5/' "$T/s.json" > "$T/s5.json"
 code=$(http POST /v1/studies -H 'Content-Type: application/json' --data-binary @"$T/s5.json")
 is "$code" 201 "a third study"
 i=0
-while [ $i -lt 200 ] && [ "$(curl -s "$URL/v1/studies/3" | jq .members.succeeded)" -lt 5000 ]; do sleep 0.05; i=$((i + 1)); done
+while [ $i -lt 200 ] && [ "$(curl -s "$URL/v1/studies/3" | jq .members.succeeded)" -lt $((N / 4)) ]; do sleep 0.05; i=$((i + 1)); done
 kill -9 "$WTD_PID"
 wait "$WTD_PID" 2>/dev/null
 WTD_PID=
-start_wtd "$DB" --workers 2 || { not_ok "wtd restarts"; exit 1; }
+# shellcheck disable=SC2086
+start_wtd "$DB" --workers 2 $LEASE || { not_ok "wtd restarts"; exit 1; }
 is "$(wait_study 3 120)" succeeded "after kill -9 and a restart the study completes"
-is "$(curl -s "$URL/v1/studies/3" | jq .members.succeeded)" 20000 "... every member succeeded"
+is "$(curl -s "$URL/v1/studies/3" | jq .members.succeeded)" "$N" "... every member succeeded"
 curl -s "$URL/v1/studies/3/table.csv" > "$T/t3.csv"
-check "... each member done once (20000 rows, 20000 distinct jobs)" \
-  sh -c "[ \$(sed 1d $T/t3.csv | wc -l) -eq 20000 ] && [ \$(cut -d, -f2 $T/t3.csv | sed 1d | sort -u | wc -l) -eq 20000 ]"
+check "... each member done once ($N rows, $N distinct jobs)" \
+  sh -c "[ \$(sed 1d $T/t3.csv | wc -l) -eq $N ] && [ \$(cut -d, -f2 $T/t3.csv | sed 1d | sort -u | wc -l) -eq $N ]"
 curl -s "$URL/v1/studies/3/analysis" > "$T/srv5.json"
 check "... the analysis equals that of an uninterrupted run" \
   sh -c "jq -S .analyses $T/srv5.json > $T/b1 && jq -S .analyses $T/cli5.json > $T/b2 && cmp -s $T/b1 $T/b2"
@@ -154,4 +165,27 @@ is "$(wait_study "$sep" 60)" succeeded "the separated grid's study succeeds"
 curl -s "$URL/v1/studies/$sep/analysis" > "$T/sep.out"
 check "... its v50 is fit none, complete separation, with the bracket, the variable and the event" \
   jq -e '.analyses[0] | .fit == "none" and .separation == "complete" and (.bracket_mps | length) == 2 and .variable == "/impact/velocity" and .perforated.outcomes == ["perforated"]' "$T/sep.out"
+# a second node on the shared store, started while the first expands a study, leaves the
+# study's expansion to the holder of its lease: every member is submitted once
+if [ "$WT_STORE" = postgresql ]; then
+    sed 's/"seed": 4/"seed": 6/' "$T/s.json" > "$T/s6.json"
+    code=$(http POST /v1/studies -H 'Content-Type: application/json' --data-binary @"$T/s6.json")
+    is "$code" 201 "two nodes: a study posted to node a"
+    sid=$(jq -r .id "$T/body")
+    pb=$(free_port)
+    # shellcheck disable=SC2086
+    "$WTD" --listen "127.0.0.1:$pb" --db "$(store_of "$DB")" --node b --workers 1 --lease 2 --heartbeat 0.4 --sweep 0.3 \
+        2>> "$T/wtd-b.log" &
+    PIDB=$!
+    i=0
+    until curl -fs -o /dev/null "http://127.0.0.1:$pb/healthz" || [ $i -ge 200 ]; do sleep 0.05; i=$((i + 1)); done
+    is "$(wait_study "$sid" 300)" succeeded "... node b started meanwhile; the study completes"
+    curl -s "$URL/v1/studies/$sid/table.csv" > "$T/t6.csv"
+    check "... each member once ($N rows, members 0..$((N - 1)), $N distinct jobs)" \
+      sh -c "[ \$(sed 1d $T/t6.csv | cut -d, -f1 | sort -un | wc -l) -eq $N ] && [ \$(sed 1d $T/t6.csv | wc -l) -eq $N ] && [ \$(cut -d, -f2 $T/t6.csv | sed 1d | sort -u | wc -l) -eq $N ]"
+    check "... no member submitted twice (no refused submission in either node's log)" \
+      sh -c "! grep -q 'not submitted' $T/wtd.log $T/wtd-b.log"
+    kill -TERM "$PIDB"
+    wait "$PIDB"
+fi
 done_testing
