@@ -2,10 +2,12 @@
 # bench/bench_study.sh - studies: members/s of `wt study --workers 2` for 1-D, 6-DOF and tract
 # studies beside a shell loop over `wt run` of the same members (jq edits the base case, as a
 # user would without studies), the pool's overhead against its members' summed solve times,
-# and a 100,000-member 1-D study on one wtd with 2 workers (members/s, resident memory) and a
-# 1,000,000-member study accepted and expanded lazily. Prints one markdown section.
+# and a 100,000-member 1-D study on one wtd with 2 workers (members/s, resident memory), a
+# 1,000,000-member study accepted and expanded lazily (and its member table streamed), and a
+# 1,000-member 6-DOF study on wtd against `wt study` and its members' summed solve times.
+# Prints one markdown section.
 set -u
-: "${WT_BIN:=bin}" "${REPS:=3}" "${LOOP:=200}" "${SERVICE_MEMBERS:=100000}"
+: "${WT_BIN:=bin}" "${REPS:=3}" "${LOOP:=200}" "${SERVICE_MEMBERS:=100000}" "${SIXDOF_MEMBERS:=1000}"
 T=$(mktemp -d /tmp/wt-bench-study-XXXXXX)
 PID=
 trap 'if [ -n "$PID" ]; then kill -9 "$PID" 2>/dev/null; fi; rm -rf "$T"' EXIT
@@ -101,6 +103,25 @@ sleep 3
 rbig=$(rss)
 done_big=$(curl -s "$URL/v1/studies/2" | jq '.members.succeeded')
 curl -s -X DELETE "$URL/v1/studies/2" > /dev/null
+# streaming the member table of the dismissed million-member study: resident memory after it
+curl -s "$URL/v1/studies/2/table.csv" | wc -l > "$T/big.rows"
+rtab=$(rss)
+# the 1,000-member 6-DOF wedge study: on wtd (POST to done) against `wt study` of the same document
+jq ".design.samples = $SIXDOF_MEMBERS" "$T/sixdof.json" > "$T/six.json"
+"$WT_BIN/wt" study "$T/six.json" --workers 2 > /dev/null 2> "$T/six.err"
+six_line=$(tail -n 1 "$T/six.err")
+six_cli=$(echo "$six_line" | sed -n 's/.*, \([0-9.]*\) s wall.*/\1/p')
+six_solve=$(echo "$six_line" | sed -n "s/.*solve time \([0-9.]*\) s summed.*/\1/p")
+t0=$(now)
+sid=$(curl -s -X POST -H 'Content-Type: application/json' --data-binary @"$T/six.json" "$URL/v1/studies" | jq -r .id)
+while :; do
+    st=$(curl -s "$URL/v1/studies/$sid" | jq -r .status)
+    case $st in accepted|running) sleep 0.2 ;; *) break ;; esac
+done
+t1=$(now)
+six_srv=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }')
+six_ratio=$(awk -v a="$six_srv" -v b="$six_cli" 'BEGIN { printf "%.2f", a / b }')
+six_eff=$(awk -v a="$six_srv" -v s="$six_solve" 'BEGIN { printf "%.2f", 2 * a / s }')
 kill -TERM "$PID"; wait "$PID"; PID=
 met() { awk -v a="$1" -v b="$2" -v op="$3" 'BEGIN { if ((op == ">=" && a >= b) || (op == "<" && a < b)) print "met"; else print "not met" }'; }
 echo "| service (wtd, 2 workers, synchronous=FULL) | measured | target | |"
@@ -109,5 +130,8 @@ echo "| $SERVICE_MEMBERS-member 1-D study, POST to the last member done | $rate 
 echo "| wtd resident memory through it | $((rss0 / 1024)) MiB at start, at most $((peak / 1024)) MiB | < 100 MiB | $(met "$peak" 102400 "<") |"
 echo "| its member table against \`wt study\` of the same document (job column aside) | $same | identical | $([ "$same" = identical ] && echo met || echo "not met") |"
 echo "| 1,000,000-member study: accepted, 3 s later | $done_big members done, $((rbig / 1024)) MiB resident | expanded lazily | $(met "$rbig" 102400 "<") |"
+echo "| its member table streamed ($(cat "$T/big.rows") lines) | $((rtab / 1024)) MiB resident after | < 100 MiB | $(met "$rtab" 102400 "<") |"
+echo "| $SIXDOF_MEMBERS-member 6-DOF wedge study, POST to done, against \`wt study --workers 2\` | $six_srv s against $six_cli s (${six_ratio}x) | - | |"
+echo "| ... against its members' summed solve time / 2 workers ($six_solve s / 2) | ${six_eff}x | <= 1.2x | $(awk -v e="$six_eff" 'BEGIN { print (e <= 1.2 ? "met" : "not met") }') |"
 echo
 echo "Load average at the end: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores (the machine is shared)."
