@@ -50,9 +50,6 @@ run_slow_tiers() {
     # the service tests once more on the PostgreSQL store (each test starts a cluster of its own)
     if command -v pg_config > /dev/null && [ -x "$(pg_config --bindir)/postgres" ]; then
         for s in tests/service/test_*.sh; do
-            # not yet on PostgreSQL: the study of 20000 members runs at about half the rate its
-            # 120 s bound needs there (a claim and a finish per member, each a round trip)
-            [ "$s" != tests/service/test_studies.sh ] || continue
             run_one "pg_$(basename "$s" .sh)" env WT_STORE=postgresql sh "$s"
         done
     else
