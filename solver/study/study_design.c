@@ -47,7 +47,7 @@ struct wt_study_cursor {
     size_t next;
     gsl_rng *r1, *r2;
     gsl_qrng *q;
-    size_t q_points; /* points drawn from q so far */
+    size_t q_points; /* points drawn from q so far: c->raw is point q_points (0: the origin) */
     unsigned shift[2 * WT_SOBOL_MAX_DIM]; /* the digital shift: 30 bits and the fraction below them */
     double shift_lo[2 * WT_SOBOL_MAX_DIM];
     double raw[2 * WT_SOBOL_MAX_DIM]; /* GSL's own last point */
@@ -223,16 +223,18 @@ void wt_study_cursor_free(wt_study_cursor *c)
     free(c);
 }
 
-/* Advances the Sobol' generator to hold point p (points are numbered from 0, the origin),
- * digitally shifted when the study is scrambled (into c->point; GSL's own point in raw). */
+/* Holds point p of the Sobol' sequence in c->point (p = 0 is the origin, which GSL never
+ * returns: its first point is p = 1, (1/2, ..., 1/2)), digitally shifted when the study is
+ * scrambled; GSL's own point in c->raw. */
 static void sobol_point(wt_study_cursor *c, size_t p)
 {
     if (!c->s->scramble) p++; /* unscrambled: the origin is skipped */
-    if (c->q_points > p + 1) {
+    if (c->q_points > p) {
         gsl_qrng_init(c->q);
         c->q_points = 0;
     }
-    while (c->q_points <= p) {
+    if (p == 0) memset(c->raw, 0, sizeof c->raw);
+    while (c->q_points < p) {
         gsl_qrng_get(c->q, c->raw);
         c->q_points++;
     }

@@ -7,6 +7,7 @@
 #include <gsl/gsl_rng.h>
 #include <gsl/gsl_sort.h>
 #include <gsl/gsl_statistics_double.h>
+#include <gsl/gsl_qrng.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -367,12 +368,66 @@ static void test_table_and_calibration(void)
     wt_study_free(s);
 }
 
+static wt_study *sobol_square(unsigned seed, const char *scramble)
+{
+    char text[2048];
+    snprintf(text, sizeof text, "{\"base\": " SPIN ", \"variables\": [{\"path\": \"/impact/spin/0\", \"distribution\": {\"kind\": \"uniform\","
+             " \"low\": 0, \"high\": 1}}, {\"path\": \"/impact/spin/1\", \"distribution\": {\"kind\": \"uniform\", \"low\": 0, \"high\": 1}}],"
+             " \"design\": {\"kind\": \"sobol\", \"samples\": 1024, \"seed\": %u%s%s%s}, \"responses\": [\"/penetration/depth_m\"]}", seed,
+             scramble ? ", \"scramble\": \"" : "", scramble ? scramble : "", scramble ? "\"" : "");
+    wt_error err;
+    wt_study *st = parse(text, &err);
+    CHECK(st != NULL, "sobol design (scramble %s) parses (%s)", scramble ? scramble : "default", err.message);
+    return st;
+}
+
+/* 1024 points of a 2-D Sobol' net: each of the 32 x 32 cells of side 1/32 holds one, and each
+ * 1/1024 stratum of each coordinate holds one (a digital shift keeps both). */
+static int net_ok(const double *x)
+{
+    char cell[1024] = {0}, s0[1024] = {0}, s1[1024] = {0};
+    for (size_t i = 0; i < 1024; i++) {
+        size_t a = (size_t)(x[2 * i] * 32), b = (size_t)(x[2 * i + 1] * 32), c0 = (size_t)(x[2 * i] * 1024), c1 = (size_t)(x[2 * i + 1] * 1024);
+        if (a >= 32 || b >= 32 || c0 >= 1024 || c1 >= 1024 || cell[a * 32 + b]++ || s0[c0]++ || s1[c1]++) return 0;
+    }
+    return 1;
+}
+
+static void test_scramble(void)
+{
+    wt_study *a = sobol_square(5, NULL), *b = sobol_square(6, "digital_shift"), *u = sobol_square(5, "none"), *v = sobol_square(6, "none");
+    if (!a || !b || !u || !v) return;
+    double *xa = draw_all(a), *xb = draw_all(b), *xu = draw_all(u), *xv = draw_all(v);
+    CHECK(strstr(wt_study_generator(a), "digital shift") != NULL, "the default Sobol' design is scrambled (%s)", wt_study_generator(a));
+    CHECK(net_ok(xa) && net_ok(xb), "scrambled: 1024 points stay a (0, 10, 2)-net (one a 1/32 x 1/32 cell, one a 1/1024 stratum)");
+    CHECK(memcmp(xa, xb, 1024 * 2 * sizeof *xa) != 0, "scrambled: seeds 5 and 6 give other points");
+    CHECK(memcmp(xu, xv, 1024 * 2 * sizeof *xu) == 0, "scramble none: every seed gives GSL's sequence");
+    gsl_qrng *q = gsl_qrng_alloc(gsl_qrng_sobol, 2);
+    double g[2];
+    gsl_qrng_get(q, g); /* GSL's first point, (1/2, 1/2): the origin is never returned */
+    gsl_qrng_free(q);
+    CHECK(xu[0] == g[0] && xu[1] == g[1], "scramble none: member 0 is GSL's first point (%g, %g), the origin skipped", xu[0], xu[1]);
+    CHECK(!net_ok(xu), "scramble none: 1024 points from GSL's first are not a net (the origin missing)");
+    double one[2];
+    wt_study_member_inputs(a, 777, one);
+    CHECK(!memcmp(one, xa + 2 * 777, sizeof one), "scrambled member 777 alone equals the cursor's");
+    free(xa);
+    free(xb);
+    free(xu);
+    free(xv);
+    wt_study_free(a);
+    wt_study_free(b);
+    wt_study_free(u);
+    wt_study_free(v);
+}
+
 int main(void)
 {
     wt_init();
     test_errors();
     test_grid();
     test_designs();
+    test_scramble();
     test_ishigami();
     test_probit();
     test_binomial();
