@@ -225,7 +225,7 @@ int main(void)
     wtd_store *s = open_store(&requeued);
     CHECK(s != NULL, "store opens on a new file");
     if (!s) return check_done();
-    CHECK_STATUS(version(s), 3, "schema/store.sql and migrations 0002, 0003 applied: version 3");
+    CHECK_STATUS(version(s), 4, "schema/store.sql and migrations 0002, 0003, 0004 applied: version 4");
     CHECK_STATUS(requeued, 0, "nothing to requeue in a new store");
 
     /* submissions: hash identity and idempotency keys */
@@ -404,7 +404,7 @@ int main(void)
     s = open_store(NULL);
     CHECK(s != NULL, "opens");
     if (!s) return check_done();
-    CHECK_STATUS(version(s), 3, "migrated to version 3");
+    CHECK_STATUS(version(s), 4, "migrated to version 4");
     CHECK_STATUS(wtd_store_get_text(s, 1, WTD_TEXT_CASE, &text, &len, NULL), 0, "the case of job 1 moved");
     CHECK(text && !strcmp(text, "{\"c\":1}"), "unchanged (%s)", text ? text : "");
     free(text);
