@@ -13,7 +13,8 @@
  *    orientation over an initial yaw of 0-10 deg (6-DOF, seed appendix D); and the velocity
  *    window in which the 3 mm cylinder reaches the left ventricle's cavity, the grid's ends
  *    checked against bisection of single runs.
- * --check prints TAP checks; --doc DIR writes DIR/study.md.
+ * --check prints TAP checks; --doc DIR writes DIR/study.md; with WT_VAL_STUDY_ONLY_A set it stops
+ * after section A (the estimators alone, in about a second).
  */
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_randist.h>
