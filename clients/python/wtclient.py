@@ -148,9 +148,13 @@ class Client:
             after = doc["jobs"][-1]["id"]
 
     # ---- studies ----
-    def submit_study(self, study):
-        """Submits a study (dict, or JSON text); returns its status (key "created": new or not)."""
+    def submit_study(self, study, idempotency_key=None):
+        """Submits a study (dict, or JSON text); returns its status (key "created": new or not).
+        With idempotency_key the same key and document name the same study again; the key with
+        another document raises WtError 422 (idempotency-key-reused)."""
         headers = {"Content-Type": "application/json"} if isinstance(study, str) else {}
+        if idempotency_key:
+            headers["Idempotency-Key"] = idempotency_key
         status, doc = self._request("POST", "/v1/studies", study, headers)
         doc["created"] = status == 201
         return doc

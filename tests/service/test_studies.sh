@@ -161,6 +161,21 @@ is "$code:$(jq -r .id "$T/body")" "200:$sep" "the same key and document: 200, th
 sed 's/"count": 8/"count": 9/' "$T/sep.json" > "$T/sep9.json"
 code=$(http POST /v1/studies -H 'Content-Type: application/json' -H 'Idempotency-Key: sep-1' --data-binary @"$T/sep9.json")
 is "$code:$(jq -r .error.code "$T/body")" 422:idempotency-key-reused "the same key with another document: 422 idempotency-key-reused"
+python3 - "$URL" "$T/sep.json" "$T/sep9.json" "$sep" > "$T/pykey.out" 2>&1 <<'PY'
+import sys
+sys.path.insert(0, "clients/python")
+from wtclient import Client, WtError
+c = Client(sys.argv[1])
+doc = c.submit_study(open(sys.argv[2]).read(), idempotency_key="sep-1")
+assert doc["created"] is False and doc["id"] == sys.argv[4], doc
+try:
+    c.submit_study(open(sys.argv[3]).read(), idempotency_key="sep-1")
+    raise SystemExit("a reused key was accepted")
+except WtError as e:
+    assert e.status == 422, e
+print("python key ok")
+PY
+check "wtclient.py submit_study(idempotency_key=): the key's study again; 422 for another document" grep -qx "python key ok" "$T/pykey.out"
 is "$(wait_study "$sep" 60)" succeeded "the separated grid's study succeeds"
 curl -s "$URL/v1/studies/$sep/analysis" > "$T/sep.out"
 check "... its v50 is fit none, complete separation, with the bracket, the variable and the event" \
