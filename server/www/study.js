@@ -92,7 +92,12 @@
       if (a.error)
         box.append(WT.el('div', { class: 'card', 'data-kind': a.kind }, WT.el('h3', { text: a.kind + (a.response ? ' of ' + a.response : '') }),
           WT.el('p', { class: 'error analysis-error', text: `${a.error.code}: ${a.error.message}` })));
-      else if (a.kind === 'v50') charts.push(v50Plot(box, a));
+      else if (a.kind === 'v50' && a.fit === 'none') { /* separated outcomes: no fit, the bracket V50 lies in */
+        const b = a.bracket_mps || [null, null], v = x => (x === null || x === undefined ? 'none' : WT.show('velocity', x));
+        box.append(WT.el('div', { class: 'card', 'data-kind': 'v50' }, WT.el('h3', { text: `V50 (${a.link || 'probit'}): no fit (${a.separation})` }),
+          WT.el('p', { text: `between ${v(b[0])} (highest not perforating) and ${v(b[1])} (lowest perforating), n = ${a.n}` }),
+          WT.el('p', { class: 'muted', text: a.reason || '' })));
+      } else if (a.kind === 'v50') charts.push(v50Plot(box, a));
       else if (a.kind === 'sobol') charts.push(sobolPlot(box, a));
       else if (a.kind === 'probability')
         box.append(WT.el('div', { class: 'card', 'data-kind': 'probability' }, WT.el('h3', { text: 'Probability' }),

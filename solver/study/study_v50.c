@@ -204,18 +204,17 @@ wt_status wt__v50_mle(const double *v, const int *y, size_t n, int logit, wt_v50
     return WT_OK;
 }
 
-/* What the analysis calls a perforation and which input is the velocity (echoed in its entry). */
-static json_t *event_doc(const wt_study_table *t, const wt_analysis_spec *a)
+/* What the analysis calls a perforation, echoed in its entry with the keys of the study document:
+ * "perforated" (the outcomes), or "equals", "above" or "below" (a threshold on a number). */
+static void event_keys(json_t *r, const wt_analysis_spec *a)
 {
-    json_t *ev = json_pack("{s:s}", "response", t->s->responses[a->response].name);
     if (a->n_texts) {
         json_t *l = json_array();
         for (size_t i = 0; i < a->n_texts; i++) json_array_append_new(l, json_string(a->texts[i]));
-        json_object_set_new(ev, "outcomes", l);
+        json_object_set_new(r, "perforated", l);
     } else {
-        json_object_set_new(ev, a->has_threshold == 2 ? "equals" : a->below ? "below" : "above", wt__study_json_number(a->threshold));
+        json_object_set_new(r, a->has_threshold == 2 ? "equals" : a->below ? "below" : "above", wt__study_json_number(a->threshold));
     }
-    return ev;
 }
 
 /* Outcomes that separate (every non-perforation at or below every perforation) have no finite
@@ -286,7 +285,7 @@ json_t *wt__study_v50(const wt_study_table *t, const wt_analysis_spec *a)
     if (r) {
         json_object_set_new(r, "link", json_string(a->logit ? "logit" : "probit"));
         json_object_set_new(r, "variable", json_string(t->s->input_names[a->input]));
-        json_object_set_new(r, "perforated", event_doc(t, a));
+        event_keys(r, a);
     }
     return r;
 }

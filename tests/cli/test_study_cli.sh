@@ -65,7 +65,7 @@ hi=$(awk -F, '$5 == "perforated" && !h { h = $4 } END { print h }' "$tmp/sep.csv
 check "separated grid: the bracket is [highest non-perforating $lo, lowest perforating $hi] m/s" \
   "jq -e --argjson lo $lo --argjson hi $hi '.analyses[0].bracket_mps == [\$lo, \$hi] and .analyses[0].n_perforated == 5' $tmp/sep.out > /dev/null"
 check "v50 entries name the variable and what perforated means" \
-  "jq -e '.analyses[0].variable == \"/impact/velocity\" and .analyses[0].perforated == {\"response\": \"/penetration/outcome\", \"outcomes\": [\"perforated\"]}' $tmp/sep.out > /dev/null"
+  "jq -e '.analyses[0] | .variable == \"/impact/velocity\" and .response == \"/penetration/outcome\" and .perforated == [\"perforated\"]' $tmp/sep.out > /dev/null"
 py=/usr/bin/python3; [ -x "$py" ] || py=python3
 check "the analyses validate against schema/analysis.schema.json" \
   "$py tests/lib/validate_json.py schema/analysis.schema.json s=$tmp/sep.out a=$tmp/a2.json > /dev/null"

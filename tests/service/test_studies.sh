@@ -179,7 +179,7 @@ check "wtclient.py submit_study(idempotency_key=): the key's study again; 422 fo
 is "$(wait_study "$sep" 60)" succeeded "the separated grid's study succeeds"
 curl -s "$URL/v1/studies/$sep/analysis" > "$T/sep.out"
 check "... its v50 is fit none, complete separation, with the bracket, the variable and the event" \
-  jq -e '.analyses[0] | .fit == "none" and .separation == "complete" and (.bracket_mps | length) == 2 and .variable == "/impact/velocity" and .perforated.outcomes == ["perforated"]' "$T/sep.out"
+  jq -e '.analyses[0] | .fit == "none" and .separation == "complete" and (.bracket_mps | length) == 2 and .variable == "/impact/velocity" and .perforated == ["perforated"]' "$T/sep.out"
 # a second node on the shared store, started while the first expands a study, leaves the
 # study's expansion to the holder of its lease: every member is submitted once
 if [ "$WT_STORE" = postgresql ]; then
