@@ -11,7 +11,7 @@
 #   make run        wtd in the foreground on ./var/wt.db; the viewer at http://127.0.0.1:8080/
 #   make demo       wtd on a free loopback port, one example case end to end, then stop
 #   make lint       cppcheck
-#   make fuzz       a longer mutation run of the case parser under the sanitizers
+#   make fuzz       each libFuzzer target for FUZZ_SECONDS (60) under ASan/UBSan (clang-14)
 #   make clean
 
 SUB = $(MAKE) --no-print-directory -f mk/build.mk
@@ -27,6 +27,6 @@ bench:    ; @$(DEPS) bench && $(SUB) all && $(SUB) bench
 run:      ; @$(DEPS) && $(SUB) all && $(SUB) run
 demo:     ; @$(DEPS) && $(SUB) all && $(SUB) demo
 lint:     ; @$(DEPS) lint && $(SUB) lint
-fuzz:     ; @$(DEPS) && $(SUB) SAN=1 all && $(SUB) SAN=1 fuzz
+fuzz:     ; @$(DEPS) build fuzz && $(SUB) FUZZ=1 fuzz
 deps:     ; @$(DEPS) all
 clean:    ; rm -rf build bin

@@ -7,7 +7,8 @@
 # Groups: build (compiler and libraries), test (what the test suite calls), browser (the
 # viewer's JavaScript libraries, served by wtd from their Debian paths, and the browser and
 # node that its tests drive; the tests' npm packages come from tests/browser/package-lock.json),
-# bench (load generator), lint (cppcheck). `ensure` with no group means build + test (make test adds browser).
+# bench (load generator), lint (cppcheck), fuzz (clang and its libFuzzer runtime, make fuzz).
+# `ensure` with no group means build + test (make test adds browser).
 set -eu
 
 build_pkgs="gcc libc6-dev make pkg-config git ca-certificates libgsl-dev libjansson-dev libmicrohttpd-dev libsqlite3-dev libpq-dev nettle-dev libplplot-dev"
@@ -16,6 +17,8 @@ build_pkgs="gcc libc6-dev make pkg-config git ca-certificates libgsl-dev libjans
 test_pkgs="curl jq python3 python3-jsonschema python3-protobuf protobuf-compiler libxml2-utils sqlite3 procps postgresql util-linux"
 bench_pkgs="wrk"
 lint_pkgs="cppcheck"
+# libFuzzer (libclang_rt.fuzzer) comes with clang's runtime package
+fuzz_pkgs="clang-14 libclang-rt-14-dev"
 browser_pkgs="libjs-three libjs-chart.js chromium nodejs npm"
 
 want() {
@@ -28,7 +31,8 @@ want() {
         browser) echo $browser_pkgs ;;
         bench) echo $build_pkgs $test_pkgs $bench_pkgs ;;
         lint) echo $lint_pkgs ;;
-        all) echo $build_pkgs $test_pkgs $browser_pkgs $bench_pkgs $lint_pkgs ;;
+        fuzz) echo $fuzz_pkgs ;;
+        all) echo $build_pkgs $test_pkgs $browser_pkgs $bench_pkgs $lint_pkgs $fuzz_pkgs ;;
         *) echo "deps.sh: unknown group '$g'" >&2; exit 2 ;;
         esac
     done
@@ -77,5 +81,5 @@ ensure)
     apt-get install -y -q --no-install-recommends $need >&2
     default_cluster_off
     ;;
-*) echo "usage: deps.sh ensure|list [build|test|browser|bench|lint|all]..." >&2; exit 2 ;;
+*) echo "usage: deps.sh ensure|list [build|test|browser|bench|lint|fuzz|all]..." >&2; exit 2 ;;
 esac

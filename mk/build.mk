@@ -1,5 +1,6 @@
 # mk/build.mk - the build proper (called by the top-level Makefile once packages are present).
-# SAN=1 builds everything under build/asan with the sanitizers; otherwise build/rel and bin/.
+# SAN=1 builds everything under build/asan with the sanitizers; FUZZ=1 builds the libraries and
+# the libFuzzer targets under build/fuzz with clang (make fuzz); otherwise build/rel and bin/.
 
 CC ?= cc
 WERROR ?=
@@ -10,10 +11,17 @@ STD = -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE
 # and the selects of those loops vectorise.
 SIMD = -fopenmp-simd -fno-math-errno -fno-trapping-math
 
-ifeq ($(SAN),1)
+SANITIZE = -fsanitize=address,undefined -fno-sanitize-recover=undefined
+ifeq ($(FUZZ),1)
+# libFuzzer is clang's: Debian's clang-14 with libclang-rt-14-dev (deploy/deps.sh fuzz).
+CC := $(shell command -v clang-14 || echo clang)
+O := build/fuzz
+BIN := build/fuzz/bin
+OPT := -O1 -g -fno-omit-frame-pointer $(SANITIZE) -fsanitize=fuzzer-no-link
+else ifeq ($(SAN),1)
 O := build/asan
 BIN := build/asan/bin
-OPT := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
+OPT := -O1 -g -fno-omit-frame-pointer $(SANITIZE)
 else
 O := build/rel
 BIN := bin
@@ -72,7 +80,11 @@ SERVER_LIBS = $(call pc_libs,$(SERVER_PKGS)) -lpthread
 PLOT_LIBS = $(call pc_libs,$(PLOT_PKGS))
 
 HAVE_SERVER := $(wildcard server/main.c)
-TARGETS := $(BIN)/wt $(if $(HAVE_SERVER),$(BIN)/wtd) $(O)/tests/fuzz_case $(UNIT_BIN)
+# The fuzz targets (tests/fuzz/fuzz_NAME.c): replayed on their corpus by every build, fuzzed by
+# libFuzzer under FUZZ=1. The routes target needs the server.
+FUZZ_TARGETS := case stl voxels calibration $(if $(HAVE_SERVER),routes)
+FUZZ_REPLAY := $(FUZZ_TARGETS:%=$(O)/tests/fuzz_%)
+TARGETS := $(BIN)/wt $(if $(HAVE_SERVER),$(BIN)/wtd) $(FUZZ_REPLAY) $(UNIT_BIN)
 
 .PHONY: all check layers test validate bench run demo lint fuzz FORCE
 all: layers $(TARGETS)
@@ -140,9 +152,21 @@ $(O)/tests/test_server_%: tests/unit/test_server_%.c $(LIBCHECK) $(LIBWTD_IF) $(
 $(O)/tests/test_%: tests/unit/test_%.c $(LIBCHECK) $(LIBWT)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_SOLVER) -Itests/lib -o $@ $^ $(SOLVER_LIBS) -lpthread
-$(O)/tests/fuzz_case: tests/fuzz/fuzz_case.c $(LIBWT)
+# A fuzz target with the corpus replay of tests/fuzz/replay.c (any compiler), or with libFuzzer's
+# main (FUZZ=1, clang). The routes target reaches the server's headers, as its unit tests do.
+FUZZ_CFLAGS = $(CFLAGS_ALL) $(PUBLIC_INC) -Itests/fuzz
+$(O)/tests/fuzz_routes: tests/fuzz/fuzz_routes.c tests/fuzz/replay.c $(LIBWTD_IF) $(LIBWT)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_SOLVER) -o $@ $^ $(SOLVER_LIBS)
+	$(CC) $(FUZZ_CFLAGS) $(SERVER_INC) $(call pc_cflags,$(SERVER_PKGS)) -o $@ $^ $(SERVER_LIBS) $(SOLVER_LIBS)
+$(O)/tests/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c $(LIBWT)
+	@mkdir -p $(dir $@)
+	$(CC) $(FUZZ_CFLAGS) -o $@ $^ $(SOLVER_LIBS) -lpthread
+$(O)/fuzz/fuzz_routes: tests/fuzz/fuzz_routes.c $(LIBWTD_IF) $(LIBWT)
+	@mkdir -p $(dir $@)
+	$(CC) $(FUZZ_CFLAGS) $(SERVER_INC) $(call pc_cflags,$(SERVER_PKGS)) -fsanitize=fuzzer -o $@ $^ $(SERVER_LIBS) $(SOLVER_LIBS)
+$(O)/fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(LIBWT)
+	@mkdir -p $(dir $@)
+	$(CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer -o $@ $^ $(SOLVER_LIBS) -lpthread
 $(O)/val/val_%: tests/validation/val_%.c $(VAL_HELPER_OBJ) $(LIBCHECK) $(LIBWT)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_SOLVER) $(call pc_cflags,$(PLOT_PKGS)) -Itests/lib -Itests/validation/lib -o $@ $^ $(PLOT_LIBS) $(SOLVER_LIBS)
@@ -180,5 +204,8 @@ lint:
 	cppcheck --quiet --error-exitcode=1 --enable=warning,performance,portability --inline-suppr \
 	  --suppress=missingIncludeSystem $(SOLVER_INC) -Iserver solver cli server tests/unit
 
-fuzz: $(O)/tests/fuzz_case
-	$(O)/tests/fuzz_case --mutate 200000 tests/fuzz/corpus
+# Each libFuzzer target for FUZZ_SECONDS (tests/fuzz/run.sh): new inputs go to build/fuzz/corpus,
+# crashes to build/fuzz/artifacts. FUZZ_TARGETS="case stl" picks some.
+FUZZ_SECONDS ?= 60
+fuzz: $(FUZZ_TARGETS:%=$(O)/fuzz/fuzz_%)
+	@FUZZ_BUILD=$(O) sh tests/fuzz/run.sh $(FUZZ_SECONDS) $(FUZZ_TARGETS)

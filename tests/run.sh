@@ -6,7 +6,7 @@
 # WT_BUILD is the build directory (build/rel or build/asan), WT_BIN the one holding wt/wtd.
 #
 #   sh tests/run.sh         every tier (make test, what CI runs)
-#   sh tests/run.sh unit    the unit tests and the fuzz corpus replay alone (make check)
+#   sh tests/run.sh unit    the unit tests and the fuzz corpus replays alone (make check)
 set -u
 tier=${1:-all}
 : "${WT_BUILD:=build/rel}" "${WT_BIN:=bin}"
@@ -61,7 +61,12 @@ run_slow_tiers() {
     fi
 }
 
-run_one fuzz_corpus "$WT_BUILD/tests/fuzz_case" --mutate 2000 tests/fuzz/corpus
+# each fuzz target on its corpus (tests/fuzz/corpus/NAME; libFuzzer itself runs in make fuzz)
+for t in "$WT_BUILD"/tests/fuzz_*; do
+    [ -x "$t" ] || continue
+    name=${t##*/fuzz_}
+    run_one "fuzz_$name" "$t" "tests/fuzz/corpus/$name"
+done
 [ "$tier" = unit ] || run_slow_tiers
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
