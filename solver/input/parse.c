@@ -353,7 +353,10 @@ wt_status wt__parse_vec3(wt_parser *p, json_t *obj, const char *key, wt_dim dim,
     if (flags & WT_P_UNIT_VECTOR) {
         double n = sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
         if (!(n > 0) || !isfinite(n)) return wt__parser_fail(p, key, WT_ERANGE, "must not be the zero vector");
-        for (int i = 0; i < 3; i++) out[i] /= n;
+        /* a vector of unit length to the 15 digits of the resolved case is kept as given, so
+         * that the resolved case parses to itself (dividing again moves the last digit) */
+        if (fabs(n - 1) > WT__UNIT_TOL)
+            for (int i = 0; i < 3; i++) out[i] /= n;
     }
     wt__res_vec3(res, key, out);
     return WT_OK;

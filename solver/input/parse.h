@@ -31,6 +31,11 @@ enum {
     WT_P_FRACTION = 1u << 4, /* in [0, 1] */
 };
 
+/* A direction whose length is 1 within this is taken as a unit vector as it stands: the
+ * resolved case prints 15 digits, and normalising those again could move the last one, so
+ * that the resolved case would not parse to itself (its hash would change on resubmission). */
+#define WT__UNIT_TOL 1e-12
+
 void wt__parser_init(wt_parser *p, wt_error *err);
 /* Descends into member key / element i (escaping '~' and '/' as RFC 6901 says). */
 void wt__parser_push(wt_parser *p, const char *key);

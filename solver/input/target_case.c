@@ -123,10 +123,12 @@ static void cross3(const double a[3], const double b[3], double c[3])
     c[2] = a[0] * b[1] - a[1] * b[0];
 }
 
+/* a unit vector as given when it is one to the digits of the resolved case (parse.h) */
 static void unit3(double a[3])
 {
     double n = sqrt(dot3(a, a));
-    for (int i = 0; i < 3; i++) a[i] /= n;
+    if (fabs(n - 1) > WT__UNIT_TOL)
+        for (int i = 0; i < 3; i++) a[i] /= n;
 }
 
 /* Three quantities [x, y, z] given as the value v (not a member): the current path is v's. */
@@ -436,8 +438,10 @@ static wt_status parse_inclusion(wt_parser *p, json_t *obj, wt_inclusion_spec *k
             wt__parser_pop(p);
             if (s != WT_OK) return s;
             double c = dot3(u, v); /* remove the rounding left of the user's perpendicular */
-            for (int i = 0; i < 3; i++) v[i] -= c * u[i];
-            unit3(v);
+            if (fabs(c) > WT__UNIT_TOL) {
+                for (int i = 0; i < 3; i++) v[i] -= c * u[i];
+                unit3(v);
+            }
         }
         memcpy(k->axes[0], u, sizeof u);
         memcpy(k->axes[1], v, sizeof v);
