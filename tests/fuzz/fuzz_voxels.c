@@ -9,10 +9,6 @@
  * CELLS base64-encoded as its "data". An accepted case must resolve to canonical text that
  * parses to the same text, and is solved for at most WT_FUZZ_RUN_S seconds (default 0.2).
  */
-#include <stdatomic.h>
-#include <string.h>
-#include <time.h>
-
 #include <wt/base64.h>
 #include <wt/wt.h>
 
@@ -24,13 +20,12 @@ static const char *const base_case =
 
 static const char *hdr, *cells;
 static size_t hdr_len, cells_len;
-static double run_budget_s = 0.2;
+static double run_budget_s;
 
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
     wt_init();
-    const char *b = getenv("WT_FUZZ_RUN_S");
-    if (b) run_budget_s = atof(b);
+    run_budget_s = fuzz_run_seconds(0.2);
     return 0;
 }
 
@@ -48,46 +43,6 @@ static wt_status read_part(const char *path, size_t max, char **buf, size_t *len
     (*buf)[n] = '\0';
     *len = n;
     return WT_OK;
-}
-
-typedef struct budget {
-    struct timespec start;
-    atomic_int cancel;
-} budget;
-
-static void on_progress(void *user, double percent, const char *stage)
-{
-    budget *b = user;
-    struct timespec now;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    if ((double)(now.tv_sec - b->start.tv_sec) + 1e-9 * (double)(now.tv_nsec - b->start.tv_nsec) > run_budget_s)
-        atomic_store(&b->cancel, 1);
-}
-
-static void check_accepted(const wt_case *c)
-{
-    char *canon = wt_case_canonical(c);
-    wt_case *c2 = NULL;
-    wt_error e2 = {0};
-    if (!canon) fuzz_fail("no canonical text for an accepted voxel case");
-    if (wt_case_parse(canon, strlen(canon), &c2, &e2) != WT_OK)
-        fuzz_fail("the resolved voxel case does not parse: %s at %s", e2.message, e2.path);
-    char *canon2 = wt_case_canonical(c2);
-    if (!canon2 || strcmp(canon, canon2) != 0) fuzz_fail("the resolved voxel case resolves to other text");
-    free(canon2);
-    free(canon);
-    wt_case_free(c2);
-    if (run_budget_s <= 0) return;
-    budget b;
-    clock_gettime(CLOCK_MONOTONIC, &b.start);
-    atomic_init(&b.cancel, 0);
-    wt_progress pg;
-    wt_progress_init(&pg);
-    pg.report = on_progress;
-    pg.user = &b;
-    pg.cancel = &b.cancel;
-    wt_result *r;
-    if (wt_run(c, &r, &pg) == WT_OK) wt_result_free(r);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -121,7 +76,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (!err.message[0] || !err.path[0]) fuzz_fail("a refused voxel case without a message or a field");
         return 0;
     }
-    check_accepted(c);
+    fuzz_check_round_trip(c);
+    wt_result *r;
+    if (run_budget_s > 0 && fuzz_run_bounded(c, run_budget_s, &r) == WT_OK) wt_result_free(r);
     wt_case_free(c);
     return 0;
 }
