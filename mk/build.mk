@@ -55,9 +55,11 @@ SERVER_SRC := $(filter-out server/main.c,$(wildcard server/*.c))
 SOLVER_OBJ := $(SOLVER_SRC:%.c=$(O)/%.o)
 CLI_OBJ := $(patsubst cli/%.c,$(O)/cli/%.o,$(wildcard cli/*.c))
 # wtd carries its schema, migrations and OpenAPI text compiled in (mk/embed.sh).
-# and the viewer (server/www/, with the example cases its editor starts from).
+# and the viewer (server/www/, with the example cases its editor starts from; the pages' shared
+# pieces, server/www/*.inc, are put into the pages by mk/embed.sh).
 EMBED_SRC := schema/store.sql $(sort $(wildcard schema/migrations/*.sql)) $(sort $(wildcard schema/postgresql/*.sql)) \
-             $(wildcard schema/openapi.yaml) $(sort $(wildcard server/www/*)) $(sort $(wildcard clients/examples/*.json))
+             $(wildcard schema/openapi.yaml) $(sort $(filter-out %.inc,$(wildcard server/www/*))) \
+             $(sort $(wildcard clients/examples/*.json))
 SERVER_OBJ := $(SERVER_SRC:%.c=$(O)/%.o) $(if $(SERVER_SRC),$(O)/gen/embed.o)
 UNIT_SRC := $(wildcard tests/unit/test_*.c)
 UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(O)/tests/%)
@@ -112,7 +114,7 @@ $(LIBCHECK): $(TEST_HELPER_OBJ)
 $(O)/server/%.o: server/%.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) $(SERVER_INC) $(call pc_cflags,$(SERVER_PKGS)) -MMD -MP -c $< -o $@
-$(O)/gen/embed.c: mk/embed.sh $(EMBED_SRC)
+$(O)/gen/embed.c: mk/embed.sh $(EMBED_SRC) $(wildcard server/www/*.inc)
 	@mkdir -p $(dir $@)
 	sh mk/embed.sh $(EMBED_SRC) > $@.tmp && mv $@.tmp $@
 $(O)/gen/embed.o: $(O)/gen/embed.c
