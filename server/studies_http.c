@@ -116,7 +116,7 @@ static void post_study(wtd_studies *st, const char *body, size_t len, wtd_resp *
     wt_error_clear(&err);
     wt_status ws = wt_study_parse(body ? body : "", len, &s, &err);
     if (ws != WT_OK) {
-        if (ws == WT_EPARSE) wtd_resp_error(resp, 400, "malformed-json", NULL, "%s", err.message);
+        if (ws == WT_EJSON) wtd_resp_error(resp, 400, "malformed-json", NULL, "%s", err.message);
         else if (ws == WT_ETOOBIG && !err.path[0]) wtd_resp_error(resp, 413, "payload-too-large", NULL, "%s", err.message);
         else wtd_resp_error(resp, 422, wt_status_code(ws), err.path, "%s", err.message);
         return;

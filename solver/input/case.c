@@ -388,14 +388,16 @@ static wt_status parse_outputs(wt_parser *p, json_t *doc, wt_case *c, json_t *re
     return WT_OK;
 }
 
-/* Reads the object doc[key] (optional unless required) with fn into res[key]. */
+/* Reads the object doc[key] with fn into res[key]: SEC_REQUIRED, SEC_OPTIONAL (nothing when
+ * absent) or SEC_DEFAULTS (when absent, fn resolves its defaults from a NULL section). */
+enum { SEC_OPTIONAL, SEC_REQUIRED, SEC_DEFAULTS };
 typedef wt_status (*section_fn)(wt_parser *, json_t *, wt_case *, json_t *);
-static wt_status section(wt_parser *p, json_t *doc, const char *key, int required, section_fn fn, wt_case *c,
+static wt_status section(wt_parser *p, json_t *doc, const char *key, int kind, section_fn fn, wt_case *c,
                          json_t *res)
 {
     json_t *sec;
-    wt_status s = wt__parse_object(p, doc, key, required ? WT_P_REQUIRED : 0, &sec);
-    if (s != WT_OK || !sec) return s;
+    wt_status s = wt__parse_object(p, doc, key, kind == SEC_REQUIRED ? WT_P_REQUIRED : 0, &sec);
+    if (s != WT_OK || (!sec && kind != SEC_DEFAULTS)) return s;
     json_t *r = json_object();
     json_object_set_new(res, key, r);
     wt__parser_push(p, key);
@@ -472,34 +474,18 @@ wt_status wt_case_from_json(json_t *doc, wt_case **out, wt_error *err)
     if (s == WT_OK && !c->has_projectile && !c->waves)
         s = wt__parser_fail(&p, "projectile", WT_EINVAL, "is required (a case needs a projectile or a waves section)");
     if (s == WT_OK && c->has_projectile) {
-        s = section(&p, doc, "projectile", 1, parse_projectile, c, res);
-        if (s == WT_OK) s = section(&p, doc, "impact", 1, parse_impact, c, res);
+        s = section(&p, doc, "projectile", SEC_REQUIRED, parse_projectile, c, res);
+        if (s == WT_OK) s = section(&p, doc, "impact", SEC_REQUIRED, parse_impact, c, res);
         if (s == WT_OK && json_object_get(doc, "target"))
-            s = section(&p, doc, "target", 0, parse_target, c, res);
+            s = section(&p, doc, "target", SEC_OPTIONAL, parse_target, c, res);
         else if (s == WT_OK) { /* default: semi-infinite 20% gelatin, resolved like a given one */
             json_t *dflt = json_pack("{s:{s:[{s:s}]}}", "target", "layers", "material", "gelatin-20");
-            s = section(&p, dflt, "target", 1, parse_target, c, res);
+            s = section(&p, dflt, "target", SEC_REQUIRED, parse_target, c, res);
             json_decref(dflt);
         }
-        if (s == WT_OK) {
-            json_t *sec = NULL;
-            s = wt__parse_object(&p, doc, "retardation", 0, &sec);
-            json_t *r = json_object();
-            json_object_set_new(res, "retardation", r);
-            wt__parser_push(&p, "retardation");
-            if (s == WT_OK) s = parse_retardation(&p, sec, c, r);
-            wt__parser_pop(&p);
-        }
+        if (s == WT_OK) s = section(&p, doc, "retardation", SEC_DEFAULTS, parse_retardation, c, res);
     }
-    if (s == WT_OK) {
-        json_t *sec = NULL;
-        s = wt__parse_object(&p, doc, "model", 0, &sec);
-        json_t *r = json_object();
-        json_object_set_new(res, "model", r);
-        wt__parser_push(&p, "model");
-        if (s == WT_OK) s = parse_model(&p, sec, c, r);
-        wt__parser_pop(&p);
-    }
+    if (s == WT_OK) s = section(&p, doc, "model", SEC_DEFAULTS, parse_model, c, res);
     if (s == WT_OK && c->has_projectile) s = tract_sections(&p, doc, c, res, 0);
     if (s == WT_OK) s = parse_outputs(&p, doc, c, res);
     if (s == WT_OK && c->has_projectile) s = tract_sections(&p, doc, c, res, 1);
@@ -514,11 +500,9 @@ wt_status wt_case_from_json(json_t *doc, wt_case **out, wt_error *err)
 wt_status wt_case_parse(const char *text, size_t len, wt_case **out, wt_error *err)
 {
     *out = NULL;
-    if (len > WT_CASE_MAX_BYTES)
-        return wt_error_set(err, WT_ETOOBIG, "", "the case is %zu bytes, over the limit of %u", len, WT_CASE_MAX_BYTES);
-    json_error_t je;
-    json_t *doc = json_loadb(text, len, JSON_REJECT_DUPLICATES, &je);
-    if (!doc) return wt_error_set(err, WT_EJSON, "", "malformed JSON at line %d column %d: %s", je.line, je.column, je.text);
+    json_t *doc;
+    wt_status ls = wt__parse_document(text, len, WT_CASE_MAX_BYTES, "case", &doc, err);
+    if (ls != WT_OK) return ls;
     if (!json_is_object(doc)) {
         json_decref(doc);
         return wt_error_set(err, WT_EINVAL, "", "the case must be a JSON object");

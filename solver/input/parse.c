@@ -391,3 +391,13 @@ wt_status wt__parse_object(wt_parser *p, json_t *obj, const char *key, unsigned 
     *sub = v;
     return WT_OK;
 }
+
+wt_status wt__parse_document(const char *text, size_t len, size_t max, const char *what, json_t **doc, wt_error *err)
+{
+    *doc = NULL;
+    if (len > max) return wt_error_set(err, WT_ETOOBIG, "", "the %s is %zu bytes, over the limit of %zu", what, len, max);
+    json_error_t je;
+    *doc = json_loadb(text, len, JSON_REJECT_DUPLICATES, &je);
+    if (!*doc) return wt_error_set(err, WT_EJSON, "", "malformed JSON at line %d column %d: %s", je.line, je.column, je.text);
+    return WT_OK;
+}

@@ -36,6 +36,11 @@ enum {
  * that the resolved case would not parse to itself (its hash would change on resubmission). */
 #define WT__UNIT_TOL 1e-12
 
+/* Reads a JSON document of at most max bytes (text need not be NUL-terminated; a duplicate key
+ * is an error): WT_ETOOBIG (over max), WT_EJSON (not JSON, with the line and column), with what
+ * ("case", "study") in the message. *doc is a new reference on success. */
+wt_status wt__parse_document(const char *text, size_t len, size_t max, const char *what, json_t **doc, wt_error *err);
+
 void wt__parser_init(wt_parser *p, wt_error *err);
 /* Descends into member key / element i (escaping '~' and '/' as RFC 6901 says). */
 void wt__parser_push(wt_parser *p, const char *key);

@@ -322,12 +322,10 @@ wt_status wt_study_from_json(json_t *doc, wt_study **out, wt_error *err)
 wt_status wt_study_parse(const char *text, size_t len, wt_study **out, wt_error *err)
 {
     *out = NULL;
-    if (len > WT_STUDY_MAX_BYTES)
-        return wt_error_set(err, WT_ETOOBIG, "", "the study is %zu bytes; at most %u are accepted", len, WT_STUDY_MAX_BYTES);
-    json_error_t je;
-    json_t *doc = json_loadb(text, len, JSON_REJECT_DUPLICATES, &je);
-    if (!doc) return wt_error_set(err, WT_EPARSE, "", "line %d column %d: %s", je.line, je.column, je.text);
-    wt_status s = wt_study_from_json(doc, out, err);
+    json_t *doc;
+    wt_status s = wt__parse_document(text, len, WT_STUDY_MAX_BYTES, "study", &doc, err);
+    if (s != WT_OK) return s;
+    s = wt_study_from_json(doc, out, err);
     json_decref(doc);
     return s;
 }
