@@ -2,14 +2,7 @@
 # tests/cli/test_cli.sh - the bin/wt contract: outputs, exit codes (0 ok, 1 solver failure,
 # 2 invalid input with a JSON error naming the field on stderr, 64 usage).
 set -u
-: "${WT_BIN:=bin}"
-wt=$WT_BIN/wt
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n=0
-ok() { n=$((n + 1)); echo "ok - $1"; }
-nok() { n=$((n + 1)); echo "not ok - $1"; }
-check() { if eval "$2"; then ok "$1"; else nok "$1"; fi; }
+. "$(dirname "$0")/lib.sh"
 
 cat > "$tmp/case.json" <<'J'
 {"projectile": {"diameter": "0.25 in", "density": "8.0 g/cm3"}, "impact": {"velocity": "1170 ft/s"}}
@@ -104,4 +97,4 @@ $wt run --summary --units imperial "$tmp/case.json" > "$tmp/sum"
 check "wt run --summary --units imperial: depth 6.66 in, impact 1170 ft/s" "grep -Eq '^  depth +6.66[0-9]? in$' $tmp/sum"
 $wt run --summary --units metric "$tmp/case.json" > /dev/null 2>&1
 check "wt run --summary --units metric: usage, exit 64" "[ $? -eq 64 ]"
-echo "# $n checks"
+echo "# $n_checks checks"

@@ -12,15 +12,7 @@
 #       against BioGearsDataModel.xsd
 # otherwise those two checks are reported as skipped.
 set -u
-: "${WT_BIN:=bin}"
-wt=$WT_BIN/wt
-py=/usr/bin/python3
-[ -x "$py" ] || py=python3
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n_fail=0
-ok() { echo "ok - $1"; }
-nok() { echo "not ok - $1"; n_fail=$((n_fail + 1)); }
+. "$(dirname "$0")/lib.sh"
 run_checks() { "$@" > "$tmp/out" 2>&1; cat "$tmp/out"; grep -q '^not ok' "$tmp/out" && n_fail=$((n_fail + 1)); return 0; }
 
 # the example, a case with its own patient files and interval, and one without penetration

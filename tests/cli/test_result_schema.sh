@@ -5,16 +5,7 @@
 # break the contract are refused; the blood-loss example reads every result.
 # Python: Debian's /usr/bin/python3 with python3-jsonschema (deploy/deps.sh test group).
 set -u
-: "${WT_BIN:=bin}"
-wt=$WT_BIN/wt
-py=/usr/bin/python3
-[ -x "$py" ] || py=python3
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n_fail=0
-ok() { echo "ok - $1"; }
-nok() { echo "not ok - $1"; n_fail=$((n_fail + 1)); }
-check() { if eval "$2"; then ok "$1"; else nok "$1"; fi; }
+. "$(dirname "$0")/lib.sh"
 
 docs=
 for c in clients/examples/*.json tests/cli/cases/*.json; do

@@ -4,13 +4,7 @@
 # key of a section is one of the table's keys for it, and a key with a unit ends in that unit's
 # suffix; `wt run --section` refuses a section or a format the table does not have.
 set -u
-: "${WT_BIN:=bin}"
-wt=$WT_BIN/wt
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-ok() { echo "ok - $1"; }
-nok() { echo "not ok - $1"; }
-check() { if eval "$2"; then ok "$1"; else nok "$1"; fi; }
+. "$(dirname "$0")/lib.sh"
 
 $wt sections > "$tmp/table.json"
 check "wt sections prints the table" "jq -e 'length == 9 and all(.[]; (.keys | length) > 0)' $tmp/table.json > /dev/null"

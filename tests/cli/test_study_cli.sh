@@ -3,14 +3,7 @@
 # bit for bit whatever the worker count, --resume after a kill completing each member once,
 # and the errors of an invalid study (exit 2, JSON error naming the field).
 set -u
-: "${WT_BIN:=bin}"
-wt=$(cd "$WT_BIN" && pwd)/wt
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n=0
-ok() { n=$((n + 1)); echo "ok - $1"; }
-nok() { n=$((n + 1)); echo "not ok - $1"; }
-check() { if eval "$2"; then ok "$1"; else nok "$1"; fi; }
+. "$(dirname "$0")/lib.sh"
 
 cat > "$tmp/s.json" <<'J'
 {"base": {"projectile": {"diameter": "0.25 in", "mass": "1.04 g"}, "impact": {"velocity": "600 ft/s"},

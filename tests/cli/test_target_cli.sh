@@ -3,14 +3,7 @@
 # file relative to the case file are read in (the library, and so the server, takes inline
 # grids only); errors name the field.
 set -u
-: "${WT_BIN:=bin}"
-wt=$(cd "$WT_BIN" && pwd)/wt
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n=0
-ok() { n=$((n + 1)); echo "ok - $1"; }
-nok() { n=$((n + 1)); echo "not ok - $1"; }
-check() { if eval "$2"; then ok "$1"; else nok "$1"; fi; }
+. "$(dirname "$0")/lib.sh"
 
 mkdir -p "$tmp/cases/grids"
 # 4 x 1 x 1 cells: myocardium, myocardium, blood, air
