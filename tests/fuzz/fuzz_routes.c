@@ -64,8 +64,16 @@ static const char *const canned_case =
     "\"model\": {\"dof\": 6}, \"cavity\": {\"stations\": 12}, \"heart\": {\"beats\": 1, \"steps_per_beat\": 40}, "
     "\"outputs\": [\"penetration\", \"trajectory\", \"tract\", \"strain\", \"bleeding\"]}";
 
-static void remove_store(void)
+/* At exit: the worker stopped before the store closes, then the store's files removed. */
+static void shut_down(void)
 {
+    wtd_jobs_stop(app.jobs, 2.0);
+    wtd_jobs_free(app.jobs);
+    wtd_studies_free(app.studies);
+    wtd_store_close(app.store);
+    wtd_app_destroy(&app);
+    free(canned_result);
+
     static const char *const files[] = {"wt.db", "wt.db-wal", "wt.db-shm", "wt.db-journal", NULL};
     char path[128];
     for (int i = 0; files[i]; i++) {
@@ -91,7 +99,6 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     engine.run = canned_run;
 
     if (!mkdtemp(dir)) fuzz_fail("no temporary directory");
-    atexit(remove_store);
     char path[128];
     snprintf(path, sizeof path, "%s/wt.db", dir);
     wtd_store_config sc;
@@ -120,6 +127,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     app.body_max = 1u << 20;
     app.token = "fuzz";
     app.list_max = 50;
+    atexit(shut_down);
     return 0;
 }
 
