@@ -11,7 +11,9 @@ kind=$1 lib=$2
 
 symbols=$(mktemp) api=$(mktemp)
 trap 'rm -f "$symbols" "$api"' EXIT
-nm -g --defined-only "$lib" | awk 'NF == 3 { print $3 }' | sort -u > "$symbols"
+# Names that open with two underscores are the implementation's, never the project's: the
+# sanitizers' (__odr_asan.NAME from gcc -fsanitize=address, __asan_*, __sancov_*) are left out.
+nm -g --defined-only "$lib" | awk 'NF == 3 && $3 !~ /^__/ { print $3 }' | sort -u > "$symbols"
 
 case $kind in
 wt)
