@@ -106,6 +106,9 @@ static wt_status fit_once(fit_data *fd, const double start[3], double coef[3], d
         fd->idx[k] = fd->free_mask[k] ? (int)p++ : -1;
         fd->scale[k] = start[k] > 0 ? start[k] : 1.0;
     }
+    /* every coefficient held at zero: nothing to fit (and GSL's workspace for no parameters
+     * fails half-made, leaking what it had allocated) */
+    if (p == 0) return WT_ENOCONV;
     gsl_multifit_nlinear_fdf fdf = {.f = model_f, .df = model_df, .fvv = NULL, .n = fd->n, .p = p, .params = fd};
     gsl_multifit_nlinear_parameters par = gsl_multifit_nlinear_default_parameters();
     gsl_multifit_nlinear_workspace *w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &par, fd->n, p);
