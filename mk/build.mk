@@ -18,6 +18,9 @@ CC := $(shell command -v clang-14 || echo clang)
 O := build/fuzz
 BIN := build/fuzz/bin
 OPT := -O1 -g -fno-omit-frame-pointer $(SANITIZE) -fsanitize=fuzzer-no-link
+# clang's own warnings that gcc (the -Werror build) does not give: designated initialisers that
+# leave fields zero, and OpenMP SIMD loops it does not vectorise at -O1
+WARN += -Wno-missing-field-initializers -Wno-pass-failed
 else ifeq ($(SAN),1)
 O := build/asan
 BIN := build/asan/bin
