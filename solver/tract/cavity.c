@@ -202,72 +202,137 @@ static void rot_blend(const double a[3][3], const double b[3][3], double f, doub
     }
 }
 
+/* A station plane that some body point may cross in one trajectory interval (a, b): the signed
+ * distances of the centre of mass from it at both ends, and the plane's normal in the body frame
+ * at both ends (rot^T T), so that a point's distance is one dot product. */
+typedef struct plane_pass {
+    long k;
+    double dca, dcb;
+    wt_vec3 ua, ub;
+} plane_pass;
+
+static wt_vec3 rot_transpose_apply(const double r[3][3], wt_vec3 v)
+{
+    return wt_v3(r[0][0] * v.x + r[1][0] * v.y + r[2][0] * v.z, r[0][1] * v.x + r[1][1] * v.y + r[2][1] * v.z,
+                 r[0][2] * v.x + r[1][2] * v.y + r[2][2] * v.z);
+}
+
+/* The station window of a point whose arc coordinates (from station S0's plane) at the
+ * interval's ends are sga, sgb: stations k0..k1. */
+static void point_window(const wt_tract *T, double sga, double sgb, double ds, long *k0, long *k1)
+{
+    double smin = fmin(sga, sgb) - ds, smax = fmax(sga, sgb) + ds;
+    *k0 = (long)ceil(smin / ds);
+    *k1 = (long)floor(smax / ds);
+    if (*k0 < 0) *k0 = 0;
+    if (*k1 >= (long)T->n) *k1 = (long)T->n - 1;
+}
+
+/* The planes of interval (a, b) that a point within rho of the centre of mass can cross, among
+ * the stations any point's window can reach: their count, the planes in pp (ascending k), and
+ * in *ref the arc coordinate of the centre of mass from station kc's plane at both ends with
+ * that plane's normal in the body frame (the points' windows). A plane farther than rho from the
+ * centre of mass at both ends, on the same side, is crossed by no point. */
+static size_t interval_planes(const wt_tract *T, const wt_traj_sample *a, const wt_traj_sample *b, long kc, double rho,
+                              double ds, plane_pass *ref, plane_pass *pp)
+{
+    const wt_tract_station *S0 = &T->st[kc];
+    *ref = (plane_pass){kc, S0->s + wt_v3_dot(wt_v3_sub(a->x, S0->c), S0->T),
+                        S0->s + wt_v3_dot(wt_v3_sub(b->x, S0->c), S0->T), rot_transpose_apply(a->rot, S0->T),
+                        rot_transpose_apply(b->rot, S0->T)};
+    long k0, k1;
+    point_window(T, fmin(ref->dca, ref->dcb) - rho, fmax(ref->dca, ref->dcb) + rho, ds, &k0, &k1);
+    double lim = rho * (1 + 1e-9) + 1e-12 * ds;
+    size_t n = 0;
+    for (long k = k0; k <= k1; k++) {
+        const wt_tract_station *S = &T->st[k];
+        double dca = wt_v3_dot(wt_v3_sub(a->x, S->c), S->T), dcb = wt_v3_dot(wt_v3_sub(b->x, S->c), S->T);
+        if ((dca > lim && dcb > lim) || (dca < -lim && dcb < -lim)) continue;
+        pp[n++] = (plane_pass){k, dca, dcb, rot_transpose_apply(a->rot, S->T), rot_transpose_apply(b->rot, S->T)};
+    }
+    return n;
+}
+
+/* One crossing of station S's plane by body point qa (offset from the centre of mass, body frame)
+ * at fraction f of interval (a, b): the section, the passage time and the lateral velocity. */
+static void record_crossing(const wt_traj_sample *a, const wt_traj_sample *b, wt_vec3 qa, const wt_vec3 *nrm,
+                            const double *area, size_t nb, wt_tract_station *S, sweep_acc *acc, double f,
+                            int record_section)
+{
+    double dt = b->t - a->t;
+    wt_vec3 pa = wt_v3_add(a->x, wt_m3_apply(a->rot, qa));
+    wt_vec3 pb = wt_v3_add(b->x, wt_m3_apply(b->rot, qa));
+    wt_vec3 ps = wt_v3_add(pa, wt_v3_scale(wt_v3_sub(pb, pa), f));
+    wt_vec3 w = wt_v3_sub(ps, S->c);
+    w = wt_v3_sub(w, wt_v3_scale(S->T, wt_v3_dot(w, S->T)));
+    double rho = wt_v3_norm(w), wn = wt_v3_dot(w, S->N), wb = wt_v3_dot(w, S->B);
+    if (record_section) {
+        double phi = atan2(wb, wn);
+        long bin = (long)floor((phi + M_PI) / (2 * M_PI) * (double)nb);
+        if (bin < 0) bin = 0;
+        if (bin >= (long)nb) bin = (long)nb - 1;
+        if (rho > S->section[bin]) S->section[bin] = rho;
+        if (wn > S->upper) S->upper = wn;
+        if (-wn > -S->lower) S->lower = wn;
+    }
+    double tc = a->t + f * dt;
+    if (tc > acc->t_last) acc->t_last = tc;
+    if (nrm && area) {
+        double rr[3][3];
+        rot_blend(a->rot, b->rot, f, rr);
+        wt_vec3 n = wt_m3_apply(rr, *nrm);
+        wt_vec3 vp = wt_v3_scale(wt_v3_sub(pb, pa), 1.0 / dt);
+        double sp = wt_v3_norm(vp), vn = wt_v3_dot(vp, n);
+        if (sp > 0 && vn > 0) {
+            double nt = wt_v3_dot(n, S->T);
+            double sin_t = sqrt(fmax(0.0, 1.0 - nt * nt));
+            double wgt = *area * vn / sp;
+            acc->w_lat += wgt;
+            acc->wv_lat += wgt * vn * sin_t;
+        }
+    }
+}
+
 /* Records the crossings of body points (q: body frame, n: outward normals or NULL, area) of the
- * station planes. geometric: also accumulate the lateral velocity estimate. Polls pg's cancel
- * flag every 16 trajectory intervals (a fine trajectory times thousands of surface points takes
- * a tenth of a second): WT_ECANCELED, else WT_OK. */
+ * station planes. geometric: also accumulate the lateral velocity estimate. A point's crossings
+ * in a trajectory interval are looked for on the stations of its window (its arc coordinate from
+ * the station nearest the centre of mass, +- one spacing); per interval only the planes some point
+ * within the body's radius can reach are tried, each by one dot product per point end. Polls pg's
+ * cancel flag every 16 trajectory intervals: WT_ECANCELED, else WT_OK. */
 static wt_status sweep(const wt_traj *tr, const double *sigma, const wt_vec3 *com_body, const wt_vec3 *q,
                        const wt_vec3 *nrm, const double *area, size_t nq, wt_tract *T, sweep_acc *acc, double ds,
                        int record_section, wt_progress *pg)
 {
-    size_t nb = T->bins;
+    double rho = 0;
+    for (size_t i = 0; i < nq; i++) rho = fmax(rho, wt_v3_norm(wt_v3_sub(q[i], *com_body)));
+    plane_pass *pp = malloc((T->n + 1) * sizeof *pp), ref;
+    if (!pp) return wt_error_set(wt_progress_error(pg), WT_ENOMEM, "", "out of memory");
     for (size_t j = 0; j + 1 < tr->n; j++) {
-        if ((j & 15) == 0 && wt_progress_check(pg) != WT_OK) return WT_ECANCELED;
+        if ((j & 15) == 0 && wt_progress_check(pg) != WT_OK) {
+            free(pp);
+            return WT_ECANCELED;
+        }
         const wt_traj_sample *a = &tr->s[j], *b = &tr->s[j + 1];
-        double dt = b->t - a->t;
-        if (!(dt > 0)) continue;
-        for (size_t i = 0; i < nq; i++) {
+        if (!(b->t - a->t > 0)) continue;
+        long kc = (long)lround(sigma[j] / ds);
+        if (kc < 0) kc = 0;
+        if (kc >= (long)T->n) kc = (long)T->n - 1;
+        size_t np = interval_planes(T, a, b, kc, rho, ds, &ref, pp);
+        for (size_t i = 0; i < nq && np; i++) {
             wt_vec3 qa = wt_v3_sub(q[i], *com_body);
-            wt_vec3 pa = wt_v3_add(a->x, wt_m3_apply(a->rot, qa));
-            wt_vec3 pb = wt_v3_add(b->x, wt_m3_apply(b->rot, qa));
-            /* arc coordinates of the point, from the station nearest the centre of mass */
-            long kc = (long)lround(sigma[j] / ds);
-            if (kc < 0) kc = 0;
-            if (kc >= (long)T->n) kc = (long)T->n - 1;
-            const wt_tract_station *S0 = &T->st[kc];
-            double sga = S0->s + wt_v3_dot(wt_v3_sub(pa, S0->c), S0->T);
-            double sgb = S0->s + wt_v3_dot(wt_v3_sub(pb, S0->c), S0->T);
-            double smin = fmin(sga, sgb) - ds, smax = fmax(sga, sgb) + ds;
-            long k0 = (long)ceil(smin / ds), k1 = (long)floor(smax / ds);
-            if (k0 < 0) k0 = 0;
-            if (k1 >= (long)T->n) k1 = (long)T->n - 1;
-            for (long k = k0; k <= k1; k++) {
-                wt_tract_station *S = &T->st[k];
-                double da = wt_v3_dot(wt_v3_sub(pa, S->c), S->T), db = wt_v3_dot(wt_v3_sub(pb, S->c), S->T);
+            long k0 = -1, k1 = -1;
+            for (size_t m = 0; m < np; m++) {
+                double da = pp[m].dca + wt_v3_dot(qa, pp[m].ua), db = pp[m].dcb + wt_v3_dot(qa, pp[m].ub);
                 if (!((da < 0 && db >= 0) || (da >= 0 && db < 0))) continue;
-                double f = da / (da - db);
-                wt_vec3 ps = wt_v3_add(pa, wt_v3_scale(wt_v3_sub(pb, pa), f));
-                wt_vec3 w = wt_v3_sub(ps, S->c);
-                w = wt_v3_sub(w, wt_v3_scale(S->T, wt_v3_dot(w, S->T)));
-                double rho = wt_v3_norm(w), wn = wt_v3_dot(w, S->N), wb = wt_v3_dot(w, S->B);
-                if (record_section) {
-                    double phi = atan2(wb, wn);
-                    long bin = (long)floor((phi + M_PI) / (2 * M_PI) * (double)nb);
-                    if (bin < 0) bin = 0;
-                    if (bin >= (long)nb) bin = (long)nb - 1;
-                    if (rho > S->section[bin]) S->section[bin] = rho;
-                    if (wn > S->upper) S->upper = wn;
-                    if (-wn > -S->lower) S->lower = wn;
-                }
-                double tc = a->t + f * dt;
-                if (tc > acc[k].t_last) acc[k].t_last = tc;
-                if (nrm && area) {
-                    double rr[3][3];
-                    rot_blend(a->rot, b->rot, f, rr);
-                    wt_vec3 n = wt_m3_apply(rr, nrm[i]);
-                    wt_vec3 vp = wt_v3_scale(wt_v3_sub(pb, pa), 1.0 / dt);
-                    double sp = wt_v3_norm(vp), vn = wt_v3_dot(vp, n);
-                    if (sp > 0 && vn > 0) {
-                        double nt = wt_v3_dot(n, S->T);
-                        double sin_t = sqrt(fmax(0.0, 1.0 - nt * nt));
-                        double wgt = area[i] * vn / sp;
-                        acc[k].w_lat += wgt;
-                        acc[k].wv_lat += wgt * vn * sin_t;
-                    }
-                }
+                if (k0 < 0)
+                    point_window(T, ref.dca + wt_v3_dot(qa, ref.ua), ref.dcb + wt_v3_dot(qa, ref.ub), ds, &k0, &k1);
+                if (pp[m].k < k0 || pp[m].k > k1) continue;
+                record_crossing(a, b, qa, nrm ? &nrm[i] : NULL, area ? &area[i] : NULL, T->bins, &T->st[pp[m].k],
+                                &acc[pp[m].k], da / (da - db), record_section);
             }
         }
     }
+    free(pp);
     return WT_OK;
 }
 

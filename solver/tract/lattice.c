@@ -368,24 +368,50 @@ typedef struct interp {
     double t0, *y0, *dydt0, *yerr;
     double t1, *y1, *dydt1; /* the step's end, for Hermite interpolation */
     int dim;
+    double t_ex, *y_ex;     /* the last state reached by a single step (t_ex NaN: none) */
 } interp;
 
 /* y(t) for t0 < t <= t1 by one step from (t0, y0): accurate to the step's tolerance. */
 static int interp_at(interp *ip, double t, double *y)
 {
-    memcpy(y, ip->y0, (size_t)ip->dim * sizeof *y);
+    size_t sz = (size_t)ip->dim * sizeof *y;
+    if (t == ip->t_ex) {
+        memcpy(y, ip->y_ex, sz);
+        return GSL_SUCCESS;
+    }
+    memcpy(y, ip->y0, sz);
     if (t == ip->t0) return GSL_SUCCESS;
-    return gsl_odeiv2_step_apply(ip->s, ip->t0, t - ip->t0, y, ip->yerr, ip->dydt0, NULL, ip->sys);
+    int st = gsl_odeiv2_step_apply(ip->s, ip->t0, t - ip->t0, y, ip->yerr, ip->dydt0, NULL, ip->sys);
+    ip->t_ex = st == GSL_SUCCESS ? t : NAN;
+    if (st == GSL_SUCCESS) memcpy(ip->y_ex, y, sz);
+    return st;
 }
 
-/* y(t) by cubic Hermite interpolation between the step's ends (values and derivatives): no
- * right-hand side evaluations, error O(h^4); for outputs and for the first estimate of events. */
+/* y(t) between the step's ends without right-hand side evaluations: the radii by quintic
+ * Hermite interpolation of their values, velocities and accelerations at both ends (error
+ * O(h^6)), the velocities as its derivative (O(h^5)), the two energy accumulators by cubic
+ * Hermite interpolation. For outputs, the wall's turning point and the location of events. */
 static void herm_at(const interp *ip, double t, double *y)
 {
-    double h = ip->t1 - ip->t0, th = h > 0 ? (t - ip->t0) / h : 1.0, th2 = th * th, th3 = th2 * th;
-    double h00 = 2 * th3 - 3 * th2 + 1, h10 = th3 - 2 * th2 + th, h01 = -2 * th3 + 3 * th2, h11 = th3 - th2;
-    for (int i = 0; i < ip->dim; i++)
-        y[i] = h00 * ip->y0[i] + h10 * h * ip->dydt0[i] + h01 * ip->y1[i] + h11 * h * ip->dydt1[i];
+    double h = ip->t1 - ip->t0, th = h > 0 ? (t - ip->t0) / h : 1.0, t2 = th * th, t3 = t2 * th, t4 = t3 * th,
+           t5 = t4 * th;
+    int N = (ip->dim - 2) / 2;
+    /* the quintic basis and its derivative (per unit theta) */
+    double q0 = 1 - 10 * t3 + 15 * t4 - 6 * t5, q1 = th - 6 * t3 + 8 * t4 - 3 * t5;
+    double q2 = 0.5 * (t2 - 3 * t3 + 3 * t4 - t5), q3 = 10 * t3 - 15 * t4 + 6 * t5;
+    double q4 = -4 * t3 + 7 * t4 - 3 * t5, q5 = 0.5 * (t3 - 2 * t4 + t5);
+    double d0 = -30 * t2 + 60 * t3 - 30 * t4, d1 = 1 - 18 * t2 + 32 * t3 - 15 * t4;
+    double d2 = 0.5 * (2 * th - 9 * t2 + 12 * t3 - 5 * t4), d4 = -12 * t2 + 28 * t3 - 15 * t4;
+    double d5 = 0.5 * (3 * t2 - 8 * t3 + 5 * t4);
+    double ih = h > 0 ? 1.0 / h : 0.0, hh = h * h;
+    const double *y0 = ip->y0, *y1 = ip->y1, *f0 = ip->dydt0, *f1 = ip->dydt1;
+    for (int i = 0; i < N; i++) {
+        double a = y0[i], b = y1[i], va = f0[i], vb = f1[i], aa = f0[N + i], ab = f1[N + i];
+        y[i] = q0 * a + q1 * h * va + q2 * hh * aa + q3 * b + q4 * h * vb + q5 * hh * ab;
+        y[N + i] = d0 * (a - b) * ih + d1 * va + d2 * h * aa + d4 * vb + d5 * h * ab;
+    }
+    double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + th, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+    for (int i = 2 * N; i < ip->dim; i++) y[i] = h00 * y0[i] + h10 * h * f0[i] + h01 * y1[i] + h11 * h * f1[i];
 }
 
 /* Event function value of spring k (kind 0: branch switch, 1: turning point) at state y. */
@@ -398,14 +424,16 @@ static double event_value(const lat *L, int k, int kind, const double *y)
 }
 
 /* The Illinois variant of regula falsi for the crossing g = 0 in (a, b] with g(a) < 0 <= g(b),
- * g evaluated on states from eval (Hermite or single steps); returns a time where g >= 0 within
- * 1e-13 of the step (or |g| at roundoff). */
+ * g evaluated on states from eval (the interpolant, or single steps when exact); returns a time
+ * where g >= 0 within 1e-13 of the step (or |g| at roundoff). On single steps from the step's
+ * start the solution is known only to the step's tolerance, so there the search ends within
+ * 1e-10 of the step or after 12 evaluations. */
 static double illinois(const lat *L, interp *ip, int exact, int k, int kind, double a, double ga, double b, double gb,
                        double *ytmp)
 {
-    int side = 0;
-    double tol = 1e-13 * (ip->t1 - ip->t0), gtol = 1e-12 * (fabs(ga) + fabs(gb));
-    for (int it = 0; it < 100 && b - a > tol && gb > gtol; it++) {
+    int side = 0, itmax = exact ? 12 : 100;
+    double tol = (exact ? 1e-10 : 1e-13) * (ip->t1 - ip->t0), gtol = 1e-12 * (fabs(ga) + fabs(gb));
+    for (int it = 0; it < itmax && b - a > tol && gb > gtol; it++) {
         double c = (a * gb - b * ga) / (gb - ga);
         if (!(c > a && c < b)) c = 0.5 * (a + b);
         if (exact) interp_at(ip, c, ytmp);
@@ -427,22 +455,17 @@ static double illinois(const lat *L, interp *ip, int exact, int k, int kind, dou
     return b;
 }
 
-/* The crossing located on the Hermite interpolant, then confirmed (and if need be refined) on
- * single integrator steps, so that the returned time has g >= 0 on the integrated solution. */
+/* The crossing located on the interpolant (quintic in the radii: its error in time is a small
+ * fraction of the step's tolerance), then taken on a single integrator step just past it: where
+ * g >= 0 there, that is the switch (the common case: one step); else the crossing lies later and
+ * is searched on single steps up to b. The returned time has g >= 0 on the integrated solution. */
 static double locate(const lat *L, interp *ip, int k, int kind, double a, double ga, double b, double gb, double *ytmp)
 {
     double th = illinois(L, ip, 0, k, kind, a, ga, b, gb, ytmp);
-    double tc = fmin(b, th + 1e-12 * (ip->t1 - ip->t0));
+    double tc = fmin(b, th + 1e-10 * (ip->t1 - ip->t0));
     interp_at(ip, tc, ytmp);
     double gc = event_value(L, k, kind, ytmp);
-    if (gc >= 0) {
-        /* the exact crossing lies in (a, tc]; it is near th: bracket from below */
-        double ta = fmax(a, th - 1e-9 * (ip->t1 - ip->t0));
-        interp_at(ip, ta, ytmp);
-        double gaa = event_value(L, k, kind, ytmp);
-        if (gaa < 0) return illinois(L, ip, 1, k, kind, ta, gaa, tc, gc, ytmp);
-        return illinois(L, ip, 1, k, kind, a, ga, tc, gc, ytmp);
-    }
+    if (gc >= 0) return tc;
     return illinois(L, ip, 1, k, kind, tc, gc, b, gb, ytmp);
 }
 
@@ -507,14 +530,12 @@ typedef struct run {
     gsl_odeiv2_system sys;
     gsl_odeiv2_step *step, *step_i; /* the integration, and single steps for event location */
     gsl_odeiv2_control *ctl;
-    gsl_odeiv2_evolve *ev;
     interp ip;
     size_t cap;                     /* of the result's output arrays */
 } run;
 
 static void run_free(run *R)
 {
-    if (R->ev) gsl_odeiv2_evolve_free(R->ev);
     if (R->ctl) gsl_odeiv2_control_free(R->ctl);
     if (R->step) gsl_odeiv2_step_free(R->step);
     if (R->step_i) gsl_odeiv2_step_free(R->step_i);
@@ -565,13 +586,12 @@ static wt_status run_alloc(run *R, const wt_lattice_params *p)
     R->c_s = sqrt(mu / p->density);
     L->cb = p->absorbing ? p->density * R->c * 2.0 * M_PI * L->Rout : 0.0;
     L->kext = 4.0 * M_PI * mu;
-    R->mem = malloc((size_t)(7 * N + (7 + NSUB) * dim) * sizeof *R->mem);
+    R->mem = malloc((size_t)(7 * N + (8 + NSUB) * dim) * sizeof *R->mem);
     L->sp = calloc((size_t)(2 * N), sizeof *L->sp);
     R->step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, (size_t)dim);
     R->step_i = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, (size_t)dim);
     R->ascale = malloc((size_t)dim * sizeof *R->ascale);
-    R->ev = gsl_odeiv2_evolve_alloc((size_t)dim);
-    if (!R->mem || !L->sp || !R->step || !R->step_i || !R->ascale || !R->ev) return WT_ENOMEM;
+    if (!R->mem || !L->sp || !R->step || !R->step_i || !R->ascale) return WT_ENOMEM;
     L->R = R->mem;
     L->A = L->R + N;
     L->m = L->A + N;
@@ -581,9 +601,10 @@ static wt_status run_alloc(run *R, const wt_lattice_params *p)
     L->inv_dR2 = L->inv_m + N;
     R->y = L->inv_dR2 + N, R->y0 = R->y + dim, R->ytmp = R->y0 + dim, R->dydt0 = R->ytmp + dim;
     R->yerr = R->dydt0 + dim, R->dydt1 = R->yerr + dim, R->dycur = R->dydt1 + dim, R->ysub = R->dycur + dim;
+    double *y_ex = R->ysub + (size_t)NSUB * dim;
     chain_geometry(L);
     R->sys = (gsl_odeiv2_system){rhs, NULL, (size_t)dim, L};
-    R->ip = (interp){R->step_i, &R->sys, 0, R->y0, R->dydt0, R->yerr, 0, R->y, R->dydt1, dim};
+    R->ip = (interp){R->step_i, &R->sys, 0, R->y0, R->dydt0, R->yerr, 0, R->y, R->dydt1, dim, NAN, y_ex};
     return WT_OK;
 }
 
@@ -616,10 +637,12 @@ static double initial_state(lat *L, double *y)
     return e_in > 0 ? e_in : 0;
 }
 
-/* The error control: absolute tolerances from the problem's scales (a thousandth of the
- * relative tolerance of the wall radius, of the larger of the wall speed and the recoil speed
- * c_s e_f, and of the energy given): near rest a fixed absolute tolerance on velocities would
- * force tiny steps. */
+/* The error control: absolute tolerances from the problem's scales: on the radii a thousandth
+ * of the relative tolerance of the wall radius, on the velocities the relative tolerance of the
+ * larger of the wall speed and the recoil speed c_s e_f, on the two energy accumulators a
+ * thousandth of it of the energy given. Near rest a tighter absolute tolerance on velocities
+ * would force tiny steps (while a node's velocity passes through zero), and the energy identity
+ * is relative to the energy given, whose velocity scale this is. */
 static wt_status control_new(run *R, double e_input)
 {
     const lat *L = &R->L;
@@ -630,7 +653,7 @@ static wt_status control_new(run *R, double e_input)
     double esc = e_input > 0 ? e_input : 0.5 * p->density * vsc * vsc * p->r_wall * p->r_wall;
     for (int i = 0; i < N; i++) {
         R->ascale[i] = atol_r;
-        R->ascale[N + i] = atol_r / p->r_wall * vsc;
+        R->ascale[N + i] = p->rtol * vsc;
     }
     R->ascale[2 * N] = R->ascale[2 * N + 1] = atol_r / p->r_wall * esc;
     R->ctl = gsl_odeiv2_control_scaled_new(1.0, p->rtol, 1.0, 0.0, R->ascale, (size_t)R->dim);
@@ -718,7 +741,6 @@ static void apply_switch(run *R, double t_ev, int k_ev, int kind_ev, wt_lattice_
         s->em = e;
     }
     normalise(L, R->y);
-    gsl_odeiv2_evolve_reset(R->ev);
     res->events++;
     /* interpolate over (t0, t_ev] from the exact state */
     R->ip.t1 = t_ev;
@@ -763,6 +785,35 @@ static wt_status record_outputs(run *R, double t, size_t *k_out, wt_lattice_resu
     return WT_OK;
 }
 
+/* One adaptive step from (t, y0) with the derivative dydt0 already known (the previous step's
+ * end: the first stage is not evaluated again), to R->y at the new *t: the step is retried with
+ * the size the error control gives until its error is within the tolerance (halved when the
+ * right-hand side rejects a stage, a cell crushed). *h is the next step's size. */
+static int take_step(run *R, double *t, double t_max, double *h)
+{
+    size_t sz = (size_t)R->dim * sizeof *R->y;
+    for (int tries = 0; tries < 200; tries++) {
+        double hs = fmin(*h, t_max - *t), hn = hs;
+        if (!(hs > 0) || *t + hs == *t) return GSL_EFAILED;
+        memcpy(R->y, R->y0, sz);
+        int st = gsl_odeiv2_step_apply(R->step, *t, hs, R->y, R->yerr, R->dydt0, NULL, &R->sys);
+        if (st == GSL_EFAULT || st == GSL_EBADFUNC) return st;
+        if (st != GSL_SUCCESS) {
+            *h = 0.5 * hs;
+            continue;
+        }
+        if (gsl_odeiv2_control_hadjust(R->ctl, R->step, R->y, R->yerr, R->dydt0, &hn) == GSL_ODEIV_HADJ_DEC) {
+            *h = hn;
+            continue;
+        }
+        *t = hs == t_max - *t ? t_max : *t + hs;
+        *h = hn;
+        return GSL_SUCCESS;
+    }
+    memcpy(R->y, R->y0, sz);
+    return GSL_EFAILED;
+}
+
 /* Integrates from the initial state until the kinetic energy has stayed below decay E_in for a
  * window (4 shear-wave transits of the lattice) or t_max; returns the end time in *t. */
 static wt_status integrate(run *R, wt_lattice_result *res, double *t_end, double window, wt_progress *pg, wt_error *err)
@@ -782,7 +833,7 @@ static wt_status integrate(run *R, wt_lattice_result *res, double *t_end, double
         memcpy(R->dydt0, R->dycur, (size_t)dim * sizeof *R->y);
         double t0 = t;
         if (hstep > p->dt_out) hstep = p->dt_out;
-        int gs = gsl_odeiv2_evolve_apply(R->ev, R->ctl, R->step, &R->sys, &t, p->t_max, &hstep, R->y);
+        int gs = take_step(R, &t, p->t_max, &hstep);
         if (gs != GSL_SUCCESS) {
             st = wt_error_set(err, wt_status_from_gsl(gs), "", "lattice integration failed at t = %.6g s: %s", t,
                               gsl_strerror(gs));
@@ -790,6 +841,7 @@ static wt_status integrate(run *R, wt_lattice_result *res, double *t_end, double
         }
         nsteps++;
         R->ip.t0 = t0;
+        R->ip.t_ex = NAN;
         R->ip.t1 = t;
         GSL_ODEIV_FN_EVAL(&R->sys, t, R->y, R->dydt1);
         int k_ev = -1, kind_ev = 0;
