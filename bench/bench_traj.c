@@ -1,8 +1,9 @@
 /* bench_traj.c - the rigid-body trajectory engine: the .30 wedge at 1000 ft/s in 20% gelatin.
  *
  * Rows: the 6-DOF sphere (0.25 in, 1170 ft/s, the same engine; baseline), the wedge with 2000
- * requested surface elements at rtol 1e-8 (target: under 10 ms CPU on one core), the
- * wedge with 8000 elements, and the wedge through wt_run from a parsed case (body built, 200
+ * requested surface elements at rtol 1e-8 (target: under 10 ms CPU on one core), the same with
+ * the earlier Runge-Kutta-Fehlberg 4(5) pair instead of Dormand-Prince 5(4), the wedge with 8000
+ * elements, and the wedge through wt_run from a parsed case (body built, 200
  * samples, result JSON). Median of repeated solves, wall clock and process CPU time; ratios
  * against the baseline of the same invocation. Prints a markdown section.
  */
@@ -36,7 +37,7 @@ static double final_angle(const wt_traj *tr)
     return acos(fmax(-1.0, fmin(1.0, e->rot[0][0]))) * 180.0 / M_PI;
 }
 
-static int bench_solve(int wedge, long n_el, row *out)
+static int bench_solve(int wedge, long n_el, wt_traj_stepper stepper, row *out)
 {
     wt_body_spec bs;
     memset(&bs, 0, sizeof bs);
@@ -73,6 +74,7 @@ static int bench_solve(int wedge, long n_el, row *out)
     wt__traj_rigid_of_body(b, &rig);
     wt_traj_opts o;
     wt__traj_opts_default(&o);
+    o.stepper = stepper;
     wt_traj_launch l = {wt_v3(0, 0, 0), wt_v3(1, 0, 0), wt_v3(0, 0, 0), v, yaw};
     double wall[RUNS], cpu[RUNS];
     wt_traj tr;
@@ -126,9 +128,10 @@ static int bench_run(row *out)
 int main(void)
 {
     wt_init();
-    row base, w2, w8, run;
+    row base, w2, w2r, w8, run;
     memset(&run, 0, sizeof run);
-    if (!bench_solve(0, 2000, &base) || !bench_solve(1, 2000, &w2) || !bench_solve(1, 8000, &w8) || !bench_run(&run))
+    if (!bench_solve(0, 2000, WT_STEPPER_DOPRI5, &base) || !bench_solve(1, 2000, WT_STEPPER_DOPRI5, &w2) ||
+        !bench_solve(1, 2000, WT_STEPPER_RKF45, &w2r) || !bench_solve(1, 8000, WT_STEPPER_DOPRI5, &w8) || !bench_run(&run))
         return 1;
     printf("## Rigid-body trajectory engine (bench/bench_traj.c)\n\n"
            "The .30 wedge (0.30 in x 0.60 in, 45 deg cut, 4.10 g) at 1000 ft/s and 2 deg yaw into 20%% gelatin, "
@@ -144,6 +147,10 @@ int main(void)
     printf("| wedge, 1000 ft/s (target < 10 ms) | %zu | %.4f | %.2f | %ld | %ld | %.1f ms | %.2f ms | %.2f us | %.2f |\n",
            w2.n_el, w2.depth / WT_INCH, w2.angle, w2.st.steps, w2.st.rhs_evals, w2.wall * 1e3, w2.cpu * 1e3,
            w2.cpu / w2.st.rhs_evals * 1e6, w2.cpu / base.cpu);
+    printf("| wedge, 1000 ft/s, RKF45 (the previous pair) | %zu | %.4f | %.2f | %ld | %ld | %.1f ms | %.2f ms | %.2f us | "
+           "%.2f |\n",
+           w2r.n_el, w2r.depth / WT_INCH, w2r.angle, w2r.st.steps, w2r.st.rhs_evals, w2r.wall * 1e3, w2r.cpu * 1e3,
+           w2r.cpu / w2r.st.rhs_evals * 1e6, w2r.cpu / base.cpu);
     printf("| wedge, 1000 ft/s | %zu | %.4f | %.2f | %ld | %ld | %.1f ms | %.2f ms | %.2f us | %.2f |\n", w8.n_el,
            w8.depth / WT_INCH, w8.angle, w8.st.steps, w8.st.rhs_evals, w8.wall * 1e3, w8.cpu * 1e3,
            w8.cpu / w8.st.rhs_evals * 1e6, w8.cpu / base.cpu);

@@ -4,10 +4,13 @@
  * translation of Eq. (1-14) / (2-1a), Euler's equations (1-19) / (2-1b) with the full inertia
  * tensor of Eq. (1-16), the planar restriction of Eq. (2-2), and the orientation of Eq. (1-20) to
  * (1-24) carried as a unit quaternion; the state vector of Eq. (1-25), (1-26) becomes
- * [x(3), v(3), w(3), q(4), W], integrated with GSL's Runge-Kutta-Fehlberg 4(5) stepper under
- * error control scaled per state (the right-hand side is only piecewise smooth - the ramp of the
- * static term, elements crossing interfaces - and on the tumbling wedge the 8th-order
- * Prince-Dormand pair needed 2.7 times as many evaluations at rtol 1e-8). Events, checked after
+ * [x(3), v(3), w(3), q(4), W], integrated with the Dormand-Prince 5(4) pair (dopri5.c, under
+ * GSL's evolve) with error control scaled per state. The right-hand side is only piecewise
+ * smooth - the ramp of the static term, elements crossing interfaces, each element's pressure
+ * switching on as its normal velocity turns positive - so a fifth-order pair suits it: on the
+ * tumbling wedge at rtol 1e-8 GSL's 8th-order Prince-Dormand pair needed 2.7 times the
+ * evaluations of Runge-Kutta-Fehlberg 4(5), and Dormand-Prince 5(4) 10% fewer than RKF45 (kept
+ * as opts.stepper = WT_STEPPER_RKF45) for the same depth and orientation. Events, checked after
  * every accepted step and located by bisection on the cubic Hermite interpolant of the step:
  * material crossings of the centre of mass, the turning point of the motion along the line of
  * flight (where the depth is reached), stop and exit. Output samples come from the same
@@ -24,6 +27,7 @@
  * module). Nothing is allocated in the right-hand side.
  */
 #include "traj6d.h"
+#include "dopri5.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
@@ -460,6 +464,8 @@ static wt_status check_opts(const wt_traj_opts *o, wt_error *err)
         return wt_error_set(err, WT_EINVAL, "/model/method", "unknown force law");
     if ((unsigned)o->area_law >= WT_AREA_COUNT) return wt_error_set(err, WT_EINVAL, "/model/area_law", "unknown area law");
     if (!(o->v_eps > 0) || !isfinite(o->v_eps)) return wt_error_set(err, WT_ERANGE, "/model/v_eps", "must be > 0");
+    if (o->stepper != WT_STEPPER_DOPRI5 && o->stepper != WT_STEPPER_RKF45)
+        return wt_error_set(err, WT_EINVAL, "/model", "unknown Runge-Kutta pair");
     if (!(o->rtol > 0 && o->rtol < 1e-2)) return wt_error_set(err, WT_ERANGE, "/model/rtol", "must be in (0, 0.01)");
     if (!(o->max_time > 0) || !isfinite(o->max_time))
         return wt_error_set(err, WT_ERANGE, "/model/max_time", "must be > 0");
@@ -887,7 +893,7 @@ static wt_status initial_state(engine *e, const wt_traj_rigid *body, const wt_tr
     return WT_OK;
 }
 
-/* The RKF45 stepper under error control scaled per state (lengths by the body's radius,
+/* The stepper (opts.stepper) under error control scaled per state (lengths by the body's radius,
  * velocities by the impact speed, the work by the initial kinetic energy). */
 static wt_status stepper_alloc(solver *S, const wt_traj_opts *o, double speed, double ke0, wt_error *err)
 {
@@ -901,7 +907,7 @@ static wt_status stepper_alloc(solver *S, const wt_traj_opts *o, double speed, d
     for (int i = 9; i < 13; i++) scale[i] = 1.0;
     scale[13] = ke0;
     S->sys = (gsl_odeiv2_system){rhs, NULL, NY, e};
-    S->step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rkf45, NY);
+    S->step = gsl_odeiv2_step_alloc(o->stepper == WT_STEPPER_RKF45 ? gsl_odeiv2_step_rkf45 : wt__step_dopri5(), NY);
     S->ctl = gsl_odeiv2_control_scaled_new(o->rtol, o->rtol, 1.0, 0.0, scale, NY);
     S->ev = gsl_odeiv2_evolve_alloc(NY);
     if (!S->step || !S->ctl || !S->ev) return wt_error_set(err, WT_ENOMEM, "", "out of memory");

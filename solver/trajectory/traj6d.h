@@ -89,6 +89,11 @@ void wt__traj_rigid_of_body(const wt_body *b, wt_traj_rigid *out);
 #define WT_TRAJ_DEFAULT_RTOL 1e-8
 #define WT_TRAJ_DEFAULT_MAX_TIME 1.0  /* s */
 
+/* The embedded Runge-Kutta pair of the 6-DOF engine: Dormand-Prince 5(4) (the default: on the
+ * tumbling wedge 10% fewer right-hand sides than RKF45 at the same tolerance and result), or
+ * GSL's Runge-Kutta-Fehlberg 4(5), the engine's earlier pair. */
+typedef enum wt_traj_stepper { WT_STEPPER_DOPRI5 = 0, WT_STEPPER_RKF45 = 1 } wt_traj_stepper;
+
 typedef struct wt_traj_opts {
     int dof;                 /* 1, 3 or 6 */
     wt_traj_force force;
@@ -102,6 +107,7 @@ typedef struct wt_traj_opts {
     int smooth_interfaces;   /* 1: an element cut by a material interface carries each side's law
                               * in proportion to the area of its disc on that side (see traj6d.c);
                               * 0: the material at the element's point alone */
+    wt_traj_stepper stepper; /* the Runge-Kutta pair (not a case key: for benchmarks and checks) */
 } wt_traj_opts;
 
 /* Fills the documented defaults: dof 6, surface force, sphere-consistent law, viscosity scaling,

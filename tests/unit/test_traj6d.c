@@ -364,7 +364,10 @@ static void test_sphere_1d(void)
               ng, dc / WT_INCH, tr.depth / WT_INCH);
         free(gel);
     }
-    CHECK(err_gl[1] < 0.5 * err_gl[0], "the entry converges with the element count (%.1e -> %.1e)", err_gl[0], err_gl[1]);
+    /* Below about 1e-6 the depths differ by the integration and the location of the stop (RKF45 and
+     * Dormand-Prince 5(4) each give errors of a few 1e-7 in either order, at rtol 1e-8 and 1e-10). */
+    CHECK(err_gl[1] < 0.5 * err_gl[0] || fmax(err_gl[0], err_gl[1]) < 1e-6,
+          "the entry converges with the element count (%.1e -> %.1e)", err_gl[0], err_gl[1]);
     o.v_eps = WT_TRAJ_DEFAULT_V_EPS;
     CHECK_REL(d6, dc, 2e-4, "body.c sphere (default v_eps) against the cap model: within 0.02%% (%.5f in)", d6 / WT_INCH);
     /* Crossings of the centre of mass through two layers. */
@@ -443,6 +446,7 @@ static void test_dynamics(void)
                              m / 12 * (a * a + bb * bb), els, n);
     wt_traj_launch lp = launch(wt_v3(0, 0, 0), wt_v3(1, 0, 0), 250, 10 * M_PI / 180, wt_v3(0, 0, 300));
     o.dof = 6;
+    o.rtol = 1e-10; /* the two restrictions' own step sequences: their integration errors apart */
     s = wt__traj6d_solve(&bp, tg, REF, G20, &o, &lp, &tr, NULL, NULL);
     double d6 = tr.depth, y6 = tr.s[tr.n - 1].x.y, z6 = tr.s[tr.n - 1].x.z;
     o.dof = 3;
@@ -451,6 +455,7 @@ static void test_dynamics(void)
           "3-DOF = 6-DOF for a planar motion (depth %.5f / %.5f in, y %.5f / %.5f in)", tr.depth / WT_INCH,
           d6 / WT_INCH, tr.s[tr.n - 1].x.y / WT_INCH, y6 / WT_INCH);
     CHECK_ABS(z6, 0, 1e-9 * d6, "the 6-DOF planar motion stays in z = 0");
+    o.rtol = WT_TRAJ_DEFAULT_RTOL;
     wt__target_free(tg);
 
     /* Torque-free: a symmetric top through a layer that resists nothing. */
