@@ -39,6 +39,10 @@ typedef struct lat {
     double *inv_R, *inv_m, *inv_dR2; /* precomputed for the right-hand side */
     double Es, lam, ef, phi;
     spring *sp; /* 0..N-1 radial, N..2N-1 hoop */
+    /* the law of spring k in its branch as one formula (spring_coefs): x = e - off, stress
+     * kp x (1 - x / d2) for x >= 0, kn x / (1 + x) below; and the volume */
+    double *off, *kp, *d2, *kn, *vol;
+    double *fa, *fb; /* scratch of the right-hand side: cell j's force on its nodes j, j + 1 */
     long nrhs;
 } lat;
 
@@ -188,92 +192,112 @@ static void area_strain(const lat *L, int j, const double *y, double *W, double 
     *W1 = 0.5 * lam * (1.0 - 1.0 / (J * J));
 }
 
-/* Stress of a radial or hoop spring (the law of wt__lattice_spring_stress with the constants
- * precomputed: the right-hand side's inner loop). */
-static inline double stress_fast(const lat *L, const spring *s, double e)
+/* The right-hand side of the linear chain (checks: linear springs E e and area springs). */
+static int rhs_linear(const lat *L, const double y[], double dy[])
 {
-    double E = L->Es, ef = L->ef;
-    switch (s->branch) {
-    case BR_LOADING: return e >= 0 ? E * e * (1.0 - e / (2.0 * ef)) : E * e / (1.0 + e);
-    case BR_ELASTIC: {
-        double er = L->phi * s->em, x = e - er;
-        return x >= 0 ? s->ku * x : s->ku * x / (1.0 + x);
-    }
-    default: {
-        double ec = L->phi * ef;
-        if (e >= ec) return 0.0;
-        double x = e - ec;
-        return E * x / (1.0 + x);
-    }
-    }
-}
-
-static int rhs(double t, const double y[], double dy[], void *params)
-{
-    (void)t;
-    lat *L = params;
     const wt_lattice_params *p = L->p;
-    const int N = L->N, linear = p->linear;
+    const int N = L->N;
     const double eta = p->viscosity, inv_h = 1.0 / L->h, Es = L->Es, lam = L->lam;
     const double *v = y + N;
-    L->nrhs++;
     double *F = dy + N; /* accumulate forces in the acceleration slots */
     for (int i = 0; i < N; i++) {
         dy[i] = v[i];
         F[i] = 0;
     }
     double dv = 0;
-    /* cells: radial and area springs */
     for (int j = 0; j + 1 < N; j++) {
         double e = (y[j + 1] - y[j]) * inv_h - 1.0, rate = (v[j + 1] - v[j]) * inv_h;
-        const spring *s = &L->sp[j];
-        double sig;
-        if (linear) {
-            sig = Es * e;
-        } else {
-            if (!(e > -1.0 + 1e-9)) return GSL_EDOM; /* crushed to zero length: smaller step */
-            sig = stress_fast(L, s, e);
-        }
-        sig += eta * rate;
-        dv += eta * rate * rate * s->vol;
-        double f = s->vol * sig * inv_h;
-        /* area spring: W = (lambda/2)(J - 1)^2 / J, dW/dJ = (lambda/2)(1 - 1/J^2) */
-        double Ra = L->R[j], Rb = Ra + L->h, ga, gb;
-        if (linear) {
-            double eA = 2.0 * (Rb * (y[j + 1] - Rb) - Ra * (y[j] - Ra)) * L->inv_dR2[j];
-            double W1 = lam * eA;
-            ga = 2.0 * M_PI * Ra * W1;
-            gb = 2.0 * M_PI * Rb * W1;
-        } else {
-            double J = (y[j + 1] * y[j + 1] - y[j] * y[j]) * L->inv_dR2[j];
-            if (!(J > 1e-9)) return GSL_EDOM;
-            double W1 = 0.5 * lam * (1.0 - 1.0 / (J * J));
-            ga = 2.0 * M_PI * y[j] * W1;
-            gb = 2.0 * M_PI * y[j + 1] * W1;
-        }
-        F[j] += f + ga;
-        F[j + 1] -= f + gb;
+        double sig = Es * e + eta * rate;
+        dv += eta * rate * rate * L->sp[j].vol;
+        double f = L->sp[j].vol * sig * inv_h;
+        double Ra = L->R[j], Rb = Ra + L->h;
+        double eA = 2.0 * (Rb * (y[j + 1] - Rb) - Ra * (y[j] - Ra)) * L->inv_dR2[j];
+        double W1 = lam * eA;
+        F[j] += f + 2.0 * M_PI * Ra * W1;
+        F[j + 1] -= f + 2.0 * M_PI * Rb * W1;
+    }
+    for (int i = 0; i < N; i++) {
+        double iR = L->inv_R[i], e = y[i] * iR - 1.0, rate = v[i] * iR;
+        double sig = Es * e + eta * rate;
+        dv += eta * rate * rate * L->sp[N + i].vol;
+        F[i] -= L->sp[N + i].vol * sig * iR;
+    }
+    double vb = v[N - 1];
+    F[N - 1] -= L->kext * (y[N - 1] - L->Rout) + L->cb * vb;
+    for (int i = 0; i < N; i++) F[i] *= L->inv_m[i];
+    dy[2 * N] = dv;
+    dy[2 * N + 1] = L->cb * vb * vb;
+    return GSL_SUCCESS;
+}
+
+/* The stress of a spring at x = e - off in the one-formula law of spring_coefs. */
+static inline double law_stress(double x, double kp, double d2, double kn)
+{
+    double pos = kp * x * (1.0 - x / d2), neg = kn * x / (1.0 + x);
+    return x >= 0 ? pos : neg;
+}
+
+/* The right-hand side is built for AVX-512, AVX2 with FMA and baseline x86-64, the best picked
+ * when the library loads (GCC function multiversioning, as the 6-DOF engine's element loops). */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define SIMD_CLONES
+#endif
+
+/* The right-hand side: node velocities and accelerations, the power of the dashpots and of the
+ * radiation dashpot. The cells' and hoops' loops carry no branch (the law as selects, the crushed
+ * test as a flag), so that they vectorise; a crushed cell (or hoop, or area) returns GSL_EDOM,
+ * for a smaller step. */
+SIMD_CLONES
+static int rhs(double t, const double y[], double dy[], void *params)
+{
+    (void)t;
+    lat *L = params;
+    const wt_lattice_params *p = L->p;
+    L->nrhs++;
+    if (p->linear) return rhs_linear(L, y, dy);
+    const int N = L->N;
+    const double eta = p->viscosity, inv_h = 1.0 / L->h, hlam = 0.5 * L->lam, twopi = 2.0 * M_PI;
+    const double *restrict v = y + N, *restrict off = L->off, *restrict kp = L->kp, *restrict d2 = L->d2,
+                           *restrict kn = L->kn, *restrict vol = L->vol, *restrict inv_dR2 = L->inv_dR2;
+    double *restrict fa = L->fa, *restrict fb = L->fb, *restrict F = dy + N;
+    const double *restrict inv_R = L->inv_R;
+    double dv = 0, bad = 0;
+    /* cells: radial and area springs; W = (lambda/2)(J - 1)^2 / J, dW/dJ = (lambda/2)(1 - 1/J^2) */
+#pragma omp simd reduction(+ : dv, bad)
+    for (int j = 0; j < N - 1; j++) {
+        double e = (y[j + 1] - y[j]) * inv_h - 1.0, rate = (v[j + 1] - v[j]) * inv_h;
+        double J = (y[j + 1] * y[j + 1] - y[j] * y[j]) * inv_dR2[j];
+        bad += (e > -1.0 + 1e-9 && J > 1e-9) ? 0.0 : 1.0;
+        double sig = law_stress(e - off[j], kp[j], d2[j], kn[j]) + eta * rate;
+        dv += eta * rate * rate * vol[j];
+        double f = vol[j] * sig * inv_h, W1 = hlam * (1.0 - 1.0 / (J * J));
+        fa[j] = f + twopi * y[j] * W1;
+        fb[j] = f + twopi * y[j + 1] * W1;
     }
     /* hoop springs */
+#pragma omp simd reduction(+ : dv, bad)
     for (int i = 0; i < N; i++) {
-        const spring *s = &L->sp[N + i];
-        double iR = L->inv_R[i], e = y[i] * iR - 1.0, rate = v[i] * iR;
-        double sig;
-        if (linear) {
-            sig = Es * e;
-        } else {
-            if (!(e > -1.0 + 1e-9)) return GSL_EDOM;
-            sig = stress_fast(L, s, e);
-        }
-        sig += eta * rate;
-        dv += eta * rate * rate * s->vol;
-        F[i] -= s->vol * sig * iR;
+        double iR = inv_R[i], e = y[i] * iR - 1.0, rate = v[i] * iR;
+        bad += e > -1.0 + 1e-9 ? 0.0 : 1.0;
+        int k = N + i;
+        double sig = law_stress(e - off[k], kp[k], d2[k], kn[k]) + eta * rate;
+        dv += eta * rate * rate * vol[k];
+        F[i] = -(vol[k] * sig * iR);
     }
+    if (bad != 0) return GSL_EDOM; /* crushed to zero length or area: a smaller step */
+    F[0] += fa[0];
+    for (int i = 1; i + 1 < N; i++) F[i] += fa[i] - fb[i - 1];
+    F[N - 1] -= fb[N - 2];
     /* the medium beyond the last node: its static stiffness (Lame's cavity, traction 2 mu u / R)
      * and the radiation dashpot */
     double vb = v[N - 1];
     F[N - 1] -= L->kext * (y[N - 1] - L->Rout) + L->cb * vb;
-    for (int i = 0; i < N; i++) F[i] *= L->inv_m[i];
+    for (int i = 0; i < N; i++) {
+        dy[i] = v[i];
+        F[i] *= L->inv_m[i];
+    }
     dy[2 * N] = dv;
     dy[2 * N + 1] = L->cb * vb * vb;
     return GSL_SUCCESS;
@@ -336,6 +360,28 @@ static void set_elastic(const lat *L, spring *s, double em)
     s->ku = L->Es * (1.0 - em / (2.0 * L->ef)) / (1.0 - L->phi);
 }
 
+/* The one-formula law of every spring from its branch (wt__lattice_spring_stress's cases): loading x = e,
+ * kp = kn = E, d2 = 2 e_f; unloading x = e - phi e_m, kp = kn = k_u, no quadratic term (d2
+ * infinite); torn x = e - phi e_f, no tension (kp = 0), kn = E. */
+static void spring_coefs(lat *L)
+{
+    for (int k = 0; k < 2 * L->N; k++) {
+        const spring *s = &L->sp[k];
+        L->vol[k] = s->vol;
+        switch (s->branch) {
+        case BR_LOADING:
+            L->off[k] = 0.0, L->kp[k] = L->Es, L->d2[k] = 2.0 * L->ef, L->kn[k] = L->Es;
+            break;
+        case BR_ELASTIC:
+            L->off[k] = L->phi * s->em, L->kp[k] = s->ku, L->d2[k] = INFINITY, L->kn[k] = s->ku;
+            break;
+        default:
+            L->off[k] = L->phi * L->ef, L->kp[k] = 0.0, L->d2[k] = INFINITY, L->kn[k] = L->Es;
+            break;
+        }
+    }
+}
+
 /* Brings every spring's branch in line with the state (used at t = 0 and after each event,
  * when near-simultaneous switches may already be past). Returns the number of switches. */
 static int normalise(lat *L, const double *y)
@@ -359,6 +405,7 @@ static int normalise(lat *L, const double *y)
             n++;
         }
     }
+    spring_coefs(L);
     return n;
 }
 
@@ -541,6 +588,7 @@ static void run_free(run *R)
     if (R->step_i) gsl_odeiv2_step_free(R->step_i);
     free(R->ascale);
     free(R->L.sp);
+    free(R->L.off);
     free(R->mem);
 }
 
@@ -588,10 +636,11 @@ static wt_status run_alloc(run *R, const wt_lattice_params *p)
     L->kext = 4.0 * M_PI * mu;
     R->mem = malloc((size_t)(7 * N + (8 + NSUB) * dim) * sizeof *R->mem);
     L->sp = calloc((size_t)(2 * N), sizeof *L->sp);
+    L->off = malloc((size_t)(12 * N) * sizeof *L->off);
     R->step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, (size_t)dim);
     R->step_i = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, (size_t)dim);
     R->ascale = malloc((size_t)dim * sizeof *R->ascale);
-    if (!R->mem || !L->sp || !R->step || !R->step_i || !R->ascale) return WT_ENOMEM;
+    if (!R->mem || !L->sp || !L->off || !R->step || !R->step_i || !R->ascale) return WT_ENOMEM;
     L->R = R->mem;
     L->A = L->R + N;
     L->m = L->A + N;
@@ -599,6 +648,8 @@ static wt_status run_alloc(run *R, const wt_lattice_params *p)
     L->inv_R = L->V + N;
     L->inv_m = L->inv_R + N;
     L->inv_dR2 = L->inv_m + N;
+    L->kp = L->off + 2 * N, L->d2 = L->kp + 2 * N, L->kn = L->d2 + 2 * N, L->vol = L->kn + 2 * N;
+    L->fa = L->vol + 2 * N, L->fb = L->fa + N;
     R->y = L->inv_dR2 + N, R->y0 = R->y + dim, R->ytmp = R->y0 + dim, R->dydt0 = R->ytmp + dim;
     R->yerr = R->dydt0 + dim, R->dydt1 = R->yerr + dim, R->dycur = R->dydt1 + dim, R->ysub = R->dycur + dim;
     double *y_ex = R->ysub + (size_t)NSUB * dim;
@@ -697,6 +748,25 @@ static double spring_switch(run *R, int k, int kind, double t0, double t1, brack
     return INFINITY;
 }
 
+/* Which of spring k's switching functions change sign between the step's start and one of its
+ * sub-interval states (bit 0: branch switch, bit 1: turning point), from its strain and strain
+ * rate there alone: spring_switch, which brackets and locates the crossing, need only be asked
+ * about these. The spring is not torn (a torn one has no switch). */
+static int may_switch(const run *R, int k)
+{
+    const lat *L = &R->L;
+    const spring *s = &L->sp[k];
+    double e, rate, thr = s->branch == BR_LOADING ? L->p->failure_strain : s->em;
+    strain_of(L, k, R->y0, &e, &rate);
+    int mask = 0, want0 = e - thr <= 0, want1 = s->branch == BR_LOADING && -rate < 0;
+    for (int q = 0; q < NSUB && (want0 || want1); q++) {
+        strain_of(L, k, R->ysub + (size_t)q * R->dim, &e, &rate);
+        if (want0 && e - thr > 0) mask |= 1, want0 = 0;
+        if (want1 && -rate >= 0) mask |= 2, want1 = 0;
+    }
+    return mask;
+}
+
 /* The earliest branch switch of any spring in the step (t0, t1]: its time (INFINITY: none),
  * spring and kind. States inside the step (Hermite) are sampled, so that a switch that comes
  * and goes within one step (a spring reloaded past its largest strain and unloaded again) is
@@ -709,10 +779,13 @@ static double earliest_switch(run *R, double t0, double t1, int *k_ev, int *kind
     for (int q = 0; q < NSUB - 1; q++) herm_at(&R->ip, t0 + (t1 - t0) * (q + 1) / NSUB, R->ysub + (size_t)q * dim);
     memcpy(R->ysub + (size_t)(NSUB - 1) * dim, R->y, (size_t)dim * sizeof *R->y);
     double t_est = INFINITY;
-    bracket best = {-1, 0, 0, 0, 0, 0}, br;
+    bracket best = {-1, 0, 0, 0, 0, 0}, br = best;
+    const lat *L = &R->L;
     for (int k = 0; k < 2 * N; k++) {
-        if (k == N - 1) continue;
+        if (k == N - 1 || L->p->linear || L->sp[k].branch == BR_FAILED) continue;
+        int mask = may_switch(R, k);
         for (int kind = 0; kind < 2; kind++) {
+            if (!(mask & (1 << kind))) continue;
             double tk = spring_switch(R, k, kind, t0, t1, &br);
             if (tk < t_est) t_est = tk, best = br;
         }
