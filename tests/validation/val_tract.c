@@ -238,7 +238,9 @@ static void lattice_section(vdoc *d, int full)
     double tols[] = {1e-6, 1e-7, 1e-8, 1e-9, 1e-10};
     double rt_t[5];
     vdoc_printf(d, "\nConvergence with the step tolerance (24 masses): the adaptive Prince-Dormand (8,9) steps with "
-                   "the relative tolerance, branch switches located to 1e-13 of a step.\n\n| rtol | r_temporary_max (mm) | "
+                   "the relative tolerance (absolute tolerances: rtol times the velocity scale on the velocities, "
+                   "1e-3 rtol r_0 on the radii), branch switches located on the step's quintic interpolant to 1e-13 of "
+                   "a step and taken on one step just past.\n\n| rtol | r_temporary_max (mm) | "
                    "r_permanent (mm) | energy error | steps |\n|---|---|---|---|---|\n");
     for (int i = 0; i < 5; i++) {
         entry_station(&p);
