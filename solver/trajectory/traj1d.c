@@ -108,3 +108,34 @@ wt_status wt__traj1d_solve(const wt_traj1d_layer *layers, size_t n_layers, doubl
     out->v[n - 1] = out->cross[out->n_cross - 1].v_out;
     return WT_OK;
 }
+
+wt_status wt__traj1d_record(const wt_traj1d *t1, const wt_traj1d_frame *f, int with_samples, wt_traj *tr)
+{
+    wt_vec3 dir = f->direction;
+    double m = f->mass;
+    tr->model = "1dof";
+    tr->direction = dir;
+    tr->entry_point = f->entry;
+    tr->start = wt_v3_axpy(-f->radius, dir, tr->entry_point);
+    tr->outcome = t1->outcome;
+    tr->depth = t1->depth;
+    tr->exit_velocity = t1->exit_velocity;
+    tr->time = t1->time;
+    tr->max_depth_time = t1->time;
+    double v0 = f->speed;
+    double v_end = t1->n_cross ? t1->cross[t1->n_cross - 1].v_out : v0;
+    tr->kinetic_energy_lost = 0.5 * m * (v0 * v0 - v_end * v_end);
+    if (!with_samples) return WT_OK;
+    wt_traj_sample s;
+    memset(&s, 0, sizeof s);
+    wt__traj_initial_rotation(dir, 0.0, s.rot);
+    for (size_t j = 0; j < t1->n; j++) {
+        s.t = t1->t[j];
+        s.x = wt_v3_axpy(t1->x[j], dir, tr->start);
+        s.v = wt_v3_scale(dir, t1->v[j]);
+        s.work = -0.5 * m * (v0 * v0 - t1->v[j] * t1->v[j]);
+        s.material = wt__target_material_index_at(f->target, s.x);
+        if (wt__traj_push(tr, &s) != WT_OK) return WT_ENOMEM;
+    }
+    return WT_OK;
+}

@@ -42,4 +42,18 @@ wt_status wt__traj1d_solve(const wt_traj1d_layer *layers, size_t n_layers, doubl
                           long n_samples, wt_traj1d *out, wt_error *err);
 void wt__traj1d_clear(wt_traj1d *t);
 
+/* Where the closed-form flight runs: the line of flight (unit direction, entry point), the body's
+ * mass (kg) and radius (m: its centre starts one radius behind the entry), the impact speed (m/s)
+ * and the target (borrowed, for the material at each sample). */
+typedef struct wt_traj1d_frame {
+    wt_vec3 direction, entry;
+    double mass, radius, speed;
+    const wt_target *target;
+} wt_traj1d_frame;
+
+/* The closed-form solution t1 as a trajectory record tr (initialised by the caller): the summary
+ * always, and with_samples: every sample of t1 (the centre on the line of flight, the body axis
+ * along it). WT_ENOMEM. */
+wt_status wt__traj1d_record(const wt_traj1d *t1, const wt_traj1d_frame *f, int with_samples, wt_traj *tr);
+
 #endif
