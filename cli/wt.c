@@ -166,16 +166,19 @@ static int load_case(const char *path, wt_case **c)
     return 0;
 }
 
-/* Prints the result as asked: the whole document, one section in a format, or the summary. */
-static int print_result(json_t *result, const char *section, int fmt, int units)
+/* Prints the result as asked: the whole document, one section in a format (written from the
+ * result's typed results), or the summary. */
+static int print_result(const wt_result *r, const char *section, int fmt, int units)
 {
-    char *buf;
-    size_t len;
+    char *buf = NULL;
+    size_t len = 0;
     wt_error err = {0};
-    wt_status s = units >= 0 ? wt_report_summary(result, (wt_unit_system)units, &buf, &err)
-                  : section  ? wt_report_export(result, section, (wt_format)fmt, &buf, &len, &err)
-                             : WT_OK;
-    if (!section && units < 0) return print_json(result);
+    json_t *doc = section && units < 0 ? NULL : wt_result_json(r);
+    wt_status s = (units >= 0 || !section) && !doc ? wt_error_set(&err, WT_ENOMEM, "", "out of memory building the result")
+                  : units >= 0     ? wt_report_summary(doc, (wt_unit_system)units, &buf, &err)
+                  : section        ? wt_result_export(r, section, (wt_format)fmt, &buf, &len, &err)
+                                   : WT_OK;
+    if (s == WT_OK && !section && units < 0) return print_json(doc);
     if (s != WT_OK) {
         print_error(&err);
         return EXIT_INVALID;
@@ -243,7 +246,7 @@ static int cmd_run(int argc, char **argv)
         print_error(&pg.err);
         return s == WT_EINVAL || s == WT_ERANGE || s == WT_EUNSUPPORTED ? EXIT_INVALID : 1;
     }
-    rc = print_result(wt_result_json(r), section, fmt, usys);
+    rc = print_result(r, section, fmt, usys);
     wt_result_free(r);
     return rc;
 }

@@ -54,8 +54,9 @@ static wt_status e_run(const void *c, char **result_json, char **methods_json, w
     if (methods_json) *methods_json = NULL;
     wt_status st = wt_run(c, &r, pg);
     if (st != WT_OK) return st;
-    *result_json = wtd_json_text(wt_result_json(r), 0);
-    if (methods_json) *methods_json = methods_of(wt_result_json(r));
+    json_t *doc = wt_result_json(r); /* built here, from the typed results */
+    *result_json = doc ? wtd_json_text(doc, 0) : NULL;
+    if (methods_json && doc) *methods_json = methods_of(doc);
     wt_result_free(r);
     if (!*result_json) return wt_error_set(&pg->err, WT_ENOMEM, "", "cannot serialise the result");
     return WT_OK;

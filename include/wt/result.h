@@ -1,8 +1,10 @@
 /* result.h - solving a case and reading its result: the JSON document and the exports of its
  * sections (CSV, VTK, STL, Pulse, BioGears).
  *
- * Exports work from the result document alone, so the server can serve any format from a
- * stored result without solving again.
+ * wt_run fills the typed results of the stages; the JSON document is built from them when it
+ * is first asked for (wt_result_json), and the exports are written from them
+ * (wt_result_export). A stored document exports to the same bytes (wt_report_export), so the
+ * server can serve any format from a stored result without solving again.
  */
 #ifndef WT_PUBLIC_RESULT_H
 #define WT_PUBLIC_RESULT_H
@@ -19,7 +21,10 @@ typedef struct wt_result wt_result;
  * cancel flag is polled, and on failure pg->err holds the details. *out is NULL on failure. */
 wt_status wt_run(const wt_case *c, wt_result **out, wt_progress *pg);
 void wt_result_free(wt_result *r);
-/* The result document (borrowed; lives as long as r). */
+/* The result document (borrowed; lives as long as r), built from r's typed results on the
+ * first call and kept: a caller that never asks for it never pays for it. NULL when out of
+ * memory. The first call writes into r: do not make it from two threads at once on the same
+ * result. A result does not refer to its case (the case may be freed first). */
 json_t *wt_result_json(const wt_result *r);
 
 typedef enum wt_format {
@@ -87,6 +92,12 @@ const char *const *wt_output_names(void);
  * (format not offered by that section, by the table above, or a section without the series
  * the format needs). */
 wt_status wt_report_export(json_t *result, const char *section, wt_format f, char **buf, size_t *len,
+                           wt_error *err);
+
+/* Exports section of r in format f, as wt_report_export(wt_result_json(r), ...) would, byte for
+ * byte, but written from r's typed results: the tract's VTK and STL, the trajectory's VTK and the
+ * bleeding's Pulse and BioGears scenarios never build the document. Same errors. */
+wt_status wt_result_export(const wt_result *r, const char *section, wt_format f, char **buf, size_t *len,
                            wt_error *err);
 
 /* Calls each(ctx, section, format) for every section of result and every format that

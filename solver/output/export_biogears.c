@@ -27,10 +27,10 @@
 
 #include "bleed_schedule.h"
 
-/* The XML-safe value of a string member, or dflt. */
-static const char *xml_name(json_t *v, const char *dflt)
+/* The XML-safe value of a name (may be NULL), or dflt. */
+static const char *xml_name(const char *v, const char *dflt)
 {
-    const char *s = json_is_string(v) ? json_string_value(v) : dflt;
+    const char *s = v ? v : dflt;
     if (!*s || strpbrk(s, "\"<>&'")) return dflt;
     return s;
 }
@@ -41,13 +41,13 @@ static void hemorrhage(FILE *f, const char *comp, double rate_mlpmin)
                "    </Action>\n", comp, rate_mlpmin);
 }
 
-wt_status wt__export_biogears(json_t *sec, char **buf, size_t *len, wt_error *err)
+wt_status wt__export_biogears(const wt_bleed_src *v, char **buf, size_t *len, wt_error *err)
 {
     wt_bleed_schedule sch;
-    wt_status s = wt__bleed_schedule_make(sec, &sch, err);
+    wt_status s = wt__bleed_schedule_make(v, &sch, err);
     if (s != WT_OK) return s;
-    const char *comp = xml_name(json_object_get(sec, "compartment"), "Myocardium");
-    const char *patient = xml_name(json_object_get(sec, "biogears_patient_file"), "StandardMale.xml");
+    const char *comp = xml_name(v->compartment, "Myocardium");
+    const char *patient = xml_name(v->biogears_patient_file, "StandardMale.xml");
     FILE *f = open_memstream(buf, len);
     if (!f) {
         wt__bleed_schedule_free(&sch);

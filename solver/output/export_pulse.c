@@ -52,14 +52,13 @@ static double advance_for(long steps, double dt, double *spare)
     return t;
 }
 
-wt_status wt__export_pulse(json_t *sec, char **buf, size_t *len, wt_error *err)
+wt_status wt__export_pulse(const wt_bleed_src *v, char **buf, size_t *len, wt_error *err)
 {
     wt_bleed_schedule sch;
-    wt_status s = wt__bleed_schedule_make(sec, &sch, err);
+    wt_status s = wt__bleed_schedule_make(v, &sch, err);
     if (s != WT_OK) return s;
-    json_t *pc = json_object_get(sec, "pulse_compartment"), *pf = json_object_get(sec, "pulse_patient_file");
-    const char *comp = json_is_string(pc) ? json_string_value(pc) : "Aorta";
-    const char *patient = json_is_string(pf) ? json_string_value(pf) : "StandardMale.json";
+    const char *comp = v->pulse_compartment ? v->pulse_compartment : "Aorta";
+    const char *patient = v->pulse_patient_file ? v->pulse_patient_file : "StandardMale.json";
     json_t *doc = json_object(), *acts = json_array();
     json_object_set_new(doc, "Name", json_string("woundtract bleeding"));
     json_object_set_new(doc, "Description",

@@ -274,20 +274,104 @@ static int vec3_of(json_t *a, double v[3])
 }
 
 static double num_or(json_t *v, double dflt) { return json_is_number(v) ? json_number_value(v) : dflt; }
+static double finite_or(double x, double dflt) { return isfinite(x) ? x : dflt; }
 
-static wt_status tube_build(json_t *result, json_t *sec, tube *t, wt_error *err)
+void wt__tube_src_free(wt_tube_src *v)
 {
-    memset(t, 0, sizeof *t);
+    free(v->buf);
+    memset(v, 0, sizeof *v);
+}
+
+static wt_status tube_src_alloc(wt_tube_src *v, size_t n, wt_error *err)
+{
+    memset(v, 0, sizeof *v);
+    v->buf = malloc(13 * (n ? n : 1) * sizeof *v->buf);
+    if (!v->buf) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
+    v->n = n;
+    v->s = v->buf;
+    v->rp = v->s + n;
+    v->rt = v->rp + n;
+    v->eps = v->rt + n;
+    v->c = v->eps + n;
+    v->T = v->c + 3 * n;
+    v->N = v->T + 3 * n;
+    return WT_OK;
+}
+
+static wt_status tube_too_short(wt_error *err)
+{
+    return wt_error_set(err, WT_ENODATA, "", "the tract section has no tube to export (fewer than 2 stations)");
+}
+
+static wt_status tube_station_bad(size_t k, wt_error *err)
+{
+    return wt_error_set(err, WT_EPARSE, "", "tract station %zu lacks its centreline point or frame", k);
+}
+
+static int vec3_finite(wt_vec3 a, double *out)
+{
+    out[0] = a.x, out[1] = a.y, out[2] = a.z;
+    return isfinite(a.x) && isfinite(a.y) && isfinite(a.z);
+}
+
+/* The tube of the tract stage's typed results: a number that is not finite counts as the
+ * document's null (0; a frame without it is refused), as the reader of stored documents does. */
+wt_status wt__tube_src_typed(const wt_tract *t, const wt_strain_out *so, wt_tube_src *v, wt_error *err)
+{
+    size_t n = t->n;
+    if (n < 2) return tube_too_short(err);
+    wt_status s = tube_src_alloc(v, n, err);
+    if (s != WT_OK) return s;
+    v->has_eps = so && so->n == n;
+    for (size_t k = 0; k < n; k++) {
+        const wt_tract_station *S = &t->st[k];
+        v->s[k] = finite_or(S->s, 0.0);
+        v->rp[k] = finite_or(S->r_perm, 0.0);
+        v->rt[k] = finite_or(S->r_tmax, 0.0);
+        v->eps[k] = v->has_eps && so->wall.valid[k] ? finite_or(so->wall.max_over_time[k], 0.0) : 0.0;
+        if (!vec3_finite(S->c, v->c + 3 * k) || !vec3_finite(S->T, v->T + 3 * k) || !vec3_finite(S->N, v->N + 3 * k)) {
+            wt__tube_src_free(v);
+            return tube_station_bad(k, err);
+        }
+    }
+    return WT_OK;
+}
+
+/* The tube of a stored document's tract section (and the strain section's largest principal
+ * wall strain when the document has it). */
+static wt_status tube_src_json(json_t *result, json_t *sec, wt_tube_src *v, wt_error *err)
+{
     json_t *c = json_object_get(sec, "centerline_m"), *rp = json_object_get(sec, "r_permanent_m"),
            *rt = json_object_get(sec, "r_temporary_max_m"), *tg = json_object_get(sec, "tangent"),
            *nm = json_object_get(sec, "normal"), *sm = json_object_get(sec, "s_m");
     size_t n = json_array_size(c);
     if (n < 2 || json_array_size(rp) != n || json_array_size(tg) != n || json_array_size(nm) != n ||
         json_array_size(sm) != n || json_array_size(rt) != n)
-        return wt_error_set(err, WT_ENODATA, "", "the tract section has no tube to export (fewer than 2 stations)");
+        return tube_too_short(err);
+    wt_status s = tube_src_alloc(v, n, err);
+    if (s != WT_OK) return s;
     json_t *eps = NULL, *strain = json_object_get(result, "strain");
     if (strain) eps = json_object_get(strain, "wall_max_principal_over_time");
-    t->has_eps = eps && json_array_size(eps) == n;
+    v->has_eps = eps && json_array_size(eps) == n;
+    for (size_t k = 0; k < n; k++) {
+        if (!vec3_of(json_array_get(c, k), v->c + 3 * k) || !vec3_of(json_array_get(tg, k), v->T + 3 * k) ||
+            !vec3_of(json_array_get(nm, k), v->N + 3 * k)) {
+            wt__tube_src_free(v);
+            return tube_station_bad(k, err);
+        }
+        v->rp[k] = num_or(json_array_get(rp, k), 0.0);
+        v->rt[k] = num_or(json_array_get(rt, k), 0.0);
+        v->s[k] = num_or(json_array_get(sm, k), 0.0);
+        v->eps[k] = v->has_eps ? num_or(json_array_get(eps, k), 0.0) : 0.0;
+    }
+    return WT_OK;
+}
+
+static wt_status tube_build(const wt_tube_src *v, tube *t, wt_error *err)
+{
+    memset(t, 0, sizeof *t);
+    size_t n = v->n;
+    t->has_eps = v->has_eps;
     size_t m = TRACT_RING, np = n * m + n;
     t->n = n;
     t->m = m;
@@ -304,20 +388,15 @@ static wt_status tube_build(json_t *result, json_t *sec, tube *t, wt_error *err)
         return wt_error_set(err, WT_ENOMEM, "", "out of memory");
     }
     double rmax = 0;
-    for (size_t k = 0; k < n; k++) rmax = fmax(rmax, num_or(json_array_get(rp, k), 0.0));
+    for (size_t k = 0; k < n; k++) rmax = fmax(rmax, v->rp[k]);
     double floor_r = rmax > 0 ? 1e-3 * rmax : 1e-9;
     for (size_t k = 0; k < n; k++) {
-        double ck[3], T[3], N[3];
-        if (!vec3_of(json_array_get(c, k), ck) || !vec3_of(json_array_get(tg, k), T) ||
-            !vec3_of(json_array_get(nm, k), N)) {
-            tube_free(t);
-            return wt_error_set(err, WT_EPARSE, "", "tract station %zu lacks its centreline point or frame", k);
-        }
+        const double *ck = v->c + 3 * k, *T = v->T + 3 * k, *N = v->N + 3 * k;
         double B[3] = {T[1] * N[2] - T[2] * N[1], T[2] * N[0] - T[0] * N[2], T[0] * N[1] - T[1] * N[0]};
-        t->rp[k] = num_or(json_array_get(rp, k), 0.0);
-        t->rt[k] = num_or(json_array_get(rt, k), 0.0);
-        t->sm[k] = num_or(json_array_get(sm, k), 0.0);
-        t->eps[k] = t->has_eps ? num_or(json_array_get(eps, k), 0.0) : 0.0;
+        t->rp[k] = v->rp[k];
+        t->rt[k] = v->rt[k];
+        t->sm[k] = v->s[k];
+        t->eps[k] = v->eps[k];
         double r = fmax(t->rp[k], floor_r);
         for (size_t j = 0; j < m; j++) {
             double ph = 2.0 * M_PI * (double)j / (double)m, cs = cos(ph), sn = sin(ph);
@@ -358,10 +437,10 @@ static void vtk_scalars(sbuf *b, const tube *t, const char *name, const double *
     for (size_t k = 0; k < t->n; k++) sb_printf(b, "%.10g\n", v[k]);
 }
 
-static wt_status export_vtk(json_t *result, json_t *sec, sbuf *b, wt_error *err)
+static wt_status export_vtk(const wt_tube_src *v, sbuf *b, wt_error *err)
 {
     tube t;
-    wt_status s = tube_build(result, sec, &t, err);
+    wt_status s = tube_build(v, &t, err);
     if (s != WT_OK) return s;
     size_t np = t.n * t.m + t.n;
     sb_printf(b, "# vtk DataFile Version 3.0\nwoundtract tract: permanent cavity surface and centreline\nASCII\n"
@@ -383,10 +462,10 @@ static wt_status export_vtk(json_t *result, json_t *sec, sbuf *b, wt_error *err)
     return WT_OK;
 }
 
-static wt_status export_stl(json_t *result, json_t *sec, sbuf *b, wt_error *err)
+static wt_status export_stl(const wt_tube_src *src, sbuf *b, wt_error *err)
 {
     tube t;
-    wt_status s = tube_build(result, sec, &t, err);
+    wt_status s = tube_build(src, &t, err);
     if (s != WT_OK) return s;
     sb_printf(b, "solid woundtract_tract\n");
     for (size_t i = 0; i < t.ntri; i++) {
@@ -413,34 +492,122 @@ static wt_status export_stl(json_t *result, json_t *sec, sbuf *b, wt_error *err)
     return WT_OK;
 }
 
-wt_status wt_report_export(json_t *result, const char *section, wt_format f, char **buf, size_t *len,
-                           wt_error *err)
+/* ---- the trajectory's path, from the record ------------------------------------------------- */
+
+/* A component as the document's reader sees it: null (not finite) reads as 0. */
+static double comp(double x) { return isfinite(x) ? x : 0.0; }
+
+static void vtk_vec3s(sbuf *b, const char *name, const wt_traj *tr, wt_vec3 (*get)(const wt_traj *, size_t, const void *),
+                      const void *ctx)
+{
+    sb_printf(b, "VECTORS %s double\n", name);
+    for (size_t i = 0; i < tr->n; i++) {
+        wt_vec3 v = get(tr, i, ctx);
+        sb_printf(b, "%.10g %.10g %.10g\n", comp(v.x), comp(v.y), comp(v.z));
+    }
+}
+
+static wt_vec3 get_v(const wt_traj *tr, size_t i, const void *ctx) { (void)ctx; return tr->s[i].v; }
+static wt_vec3 get_omega(const wt_traj *tr, size_t i, const void *ctx) { (void)ctx; return tr->s[i].omega; }
+static wt_vec3 get_force(const wt_traj *tr, size_t i, const void *ctx) { (void)ctx; return tr->s[i].force; }
+static wt_vec3 get_moment(const wt_traj *tr, size_t i, const void *ctx) { (void)ctx; return tr->s[i].moment; }
+static wt_vec3 get_axis(const wt_traj *tr, size_t i, const void *ctx)
+{
+    int col = *(const int *)ctx;
+    return wt_v3(tr->s[i].rot[0][col], tr->s[i].rot[1][col], tr->s[i].rot[2][col]);
+}
+static wt_vec3 get_key_point(const wt_traj *tr, size_t i, const void *ctx)
+{
+    wt_vec3 rel = wt_v3_sub(*(const wt_vec3 *)ctx, tr->body_com);
+    return wt_v3_add(tr->s[i].x, wt_m3_apply(tr->s[i].rot, rel));
+}
+
+typedef enum traj_scalar { TS_T, TS_DEPTH, TS_SPEED, TS_YAW, TS_YAW_FLIGHT, TS_WORK } traj_scalar;
+
+static void vtk_traj_scalars(sbuf *b, const char *name, const wt_traj *tr, traj_scalar what)
+{
+    sb_printf(b, "SCALARS %s double 1\nLOOKUP_TABLE default\n", name);
+    for (size_t i = 0; i < tr->n; i++) {
+        const wt_traj_sample *s = &tr->s[i];
+        double x = what == TS_T       ? s->t
+                   : what == TS_DEPTH ? wt_v3_dot(wt_v3_sub(s->x, tr->start), tr->direction)
+                   : what == TS_SPEED ? wt_v3_norm(s->v)
+                   : what == TS_YAW   ? s->yaw
+                   : what == TS_YAW_FLIGHT ? wt__traj_sample_yaw_flight(s, tr->direction)
+                                           : s->work;
+        sb_printf(b, "%.10g\n", x);
+    }
+}
+
+/* The trajectory's VTK from its record: the polyline of the centre of mass with the series of
+ * the trajectory section as point data, in the section's order (traj_json.c). */
+static wt_status export_vtk_traj(const wt_traj *tr, sbuf *b, wt_error *err)
+{
+    size_t n = tr->n;
+    if (n < 2) return wt_error_set(err, WT_EUNSUPPORTED, "", "the 'trajectory' section has no centre line to write as VTK");
+    sb_printf(b, "# vtk DataFile Version 3.0\nwoundtract trajectory centre line (position_m, m)\nASCII\nDATASET POLYDATA\n"
+                 "POINTS %zu double\n", n);
+    for (size_t i = 0; i < n; i++)
+        sb_printf(b, "%.10g %.10g %.10g\n", comp(tr->s[i].x.x), comp(tr->s[i].x.y), comp(tr->s[i].x.z));
+    sb_printf(b, "LINES 1 %zu\n%zu", n + 1, n);
+    for (size_t i = 0; i < n; i++) sb_printf(b, " %zu", i);
+    sb_printf(b, "\nPOINT_DATA %zu\n", n);
+    static const int col_x = 0, col_y = 1;
+    vtk_traj_scalars(b, "t_s", tr, TS_T);
+    vtk_traj_scalars(b, "depth_m", tr, TS_DEPTH);
+    vtk_traj_scalars(b, "speed_mps", tr, TS_SPEED);
+    vtk_vec3s(b, "velocity_mps", tr, get_v, NULL);
+    vtk_vec3s(b, "angular_velocity_radps", tr, get_omega, NULL);
+    vtk_vec3s(b, "axis_x", tr, get_axis, &col_x);
+    vtk_vec3s(b, "axis_y", tr, get_axis, &col_y);
+    vtk_traj_scalars(b, "yaw_rad", tr, TS_YAW);
+    vtk_traj_scalars(b, "yaw_flight_rad", tr, TS_YAW_FLIGHT);
+    vtk_vec3s(b, "force_n", tr, get_force, NULL);
+    vtk_vec3s(b, "moment_nm", tr, get_moment, NULL);
+    vtk_traj_scalars(b, "work_j", tr, TS_WORK);
+    for (size_t k = 0; k < tr->n_key_points; k++) {
+        char key[48];
+        snprintf(key, sizeof key, "key_point_%zu_m", k);
+        vtk_vec3s(b, key, tr, get_key_point, &tr->key_points[k]);
+    }
+    return WT_OK;
+}
+
+/* ---- one export ---------------------------------------------------------------------------- */
+
+wt_status wt__export_check(const char *section, wt_format f, int present, wt_error *err)
+{
+    if (!present) return wt_error_set(err, WT_ENOTFOUND, "", "the result has no '%s' section", section);
+    if (!wt_section_offers(wt_section_find(section), f))
+        return wt_error_set(err, WT_EUNSUPPORTED, "", "format '%s' is not defined for the '%s' section",
+                            (unsigned)f < WT_FMT_COUNT ? wt_format_names[f] : "?", section);
+    return WT_OK;
+}
+
+wt_status wt__export_write(const wt_export_src *src, wt_format f, char **buf, size_t *len, wt_error *err)
 {
     *buf = NULL;
     *len = 0;
-    json_t *sec = json_object_get(result, section);
-    if (!sec) return wt_error_set(err, WT_ENOTFOUND, "", "the result has no '%s' section", section);
-    const wt_section *row = wt_section_find(section);
-    if (!wt_section_offers(row, f))
-        return wt_error_set(err, WT_EUNSUPPORTED, "", "format '%s' is not defined for the '%s' section",
-                            (unsigned)f < WT_FMT_COUNT ? wt_format_names[f] : "?", section);
-    int is_tract = row == wt_section_at(WT_SECTION_TRACT);
     sbuf b = {0};
     wt_status s = WT_OK;
     switch (f) {
     case WT_FMT_JSON: {
-        char *t = json_dumps(sec, JSON_INDENT(1) | JSON_REAL_PRECISION(12));
+        char *t = json_dumps(src->sec, JSON_INDENT(1) | JSON_REAL_PRECISION(12));
         if (!t) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
         *buf = t;
         *len = strlen(t);
         return WT_OK;
     }
-    case WT_FMT_CSV: s = export_csv(sec, &b, err); break;
-    /* the tract's VTK is the tube surface with its centre line; other sections' their path */
-    case WT_FMT_VTK: s = is_tract ? export_vtk(result, sec, &b, err) : export_vtk_polyline(sec, section, &b, err); break;
-    case WT_FMT_STL: s = export_stl(result, sec, &b, err); break;
-    case WT_FMT_PULSE: return wt__export_pulse(sec, buf, len, err);
-    case WT_FMT_BIOGEARS: return wt__export_biogears(sec, buf, len, err);
+    case WT_FMT_CSV: s = export_csv(src->sec, &b, err); break;
+    /* the tract's VTK is the tube surface with its centre line; the trajectory's its path */
+    case WT_FMT_VTK:
+        s = src->tube     ? export_vtk(src->tube, &b, err)
+            : src->traj   ? export_vtk_traj(src->traj, &b, err)
+                          : export_vtk_polyline(src->sec, src->section, &b, err);
+        break;
+    case WT_FMT_STL: s = export_stl(src->tube, &b, err); break;
+    case WT_FMT_PULSE: return wt__export_pulse(src->bleed, buf, len, err);
+    case WT_FMT_BIOGEARS: return wt__export_biogears(src->bleed, buf, len, err);
     default: s = wt_error_set(err, WT_EUNSUPPORTED, "", "unknown format %d", (int)f); break;
     }
     if (s == WT_OK && b.failed) s = wt_error_set(err, WT_ENOMEM, "", "out of memory");
@@ -451,4 +618,31 @@ wt_status wt_report_export(json_t *result, const char *section, wt_format f, cha
     *buf = b.p;
     *len = b.len;
     return WT_OK;
+}
+
+/* A stored document: its one reader fills the views the tube and bleeding writers take. */
+wt_status wt_report_export(json_t *result, const char *section, wt_format f, char **buf, size_t *len,
+                           wt_error *err)
+{
+    *buf = NULL;
+    *len = 0;
+    json_t *sec = json_object_get(result, section);
+    wt_status s = wt__export_check(section, f, sec != NULL, err);
+    if (s != WT_OK) return s;
+    wt_export_src src = {sec, section, NULL, NULL, NULL};
+    wt_tube_src ts = {0};
+    wt_bleed_src bleed = {0};
+    if (f == WT_FMT_VTK || f == WT_FMT_STL) {
+        if (wt_section_find(section) == wt_section_at(WT_SECTION_TRACT)) {
+            if ((s = tube_src_json(result, sec, &ts, err)) != WT_OK) return s;
+            src.tube = &ts;
+        }
+    } else if (f == WT_FMT_PULSE || f == WT_FMT_BIOGEARS) {
+        if ((s = wt__bleed_src_json(sec, &bleed, err)) != WT_OK) return s;
+        src.bleed = &bleed;
+    }
+    s = wt__export_write(&src, f, buf, len, err);
+    wt__tube_src_free(&ts);
+    wt__bleed_src_free(&bleed);
+    return s;
 }

@@ -1,8 +1,9 @@
 /* report.h - building result sections and exporting them (JSON, CSV; VTK, STL and the
  * physiology-engine fragments for the tract and bleeding sections).
  *
- * Exports work from the result document alone, so the server can serve any format from a
- * stored result without solving again.
+ * The exports are written from typed views of the stage results (wt_result_export: from the
+ * result's own typed results; wt_report_export: from a stored document, read once into the
+ * same views), so the server can serve any format from a stored result without solving again.
  */
 #ifndef WT_REPORT_H
 #define WT_REPORT_H
@@ -13,6 +14,10 @@
 #include <wt/result.h>
 
 #include <wt/base.h>
+#include "bleed_schedule.h"
+#include "cavity.h"
+#include "strain.h"
+#include "traj.h"
 #include "vec3.h"
 
 /* wt_format, the format names and wt_report_export: include/wt/result.h. */
@@ -24,5 +29,36 @@ json_t *wt__json_vec3(wt_vec3 v);
 json_t *wt__json_mat3(const double m[3][3]);
 /* A real, or null when not finite. */
 json_t *wt__json_number(double x);
+
+/* The tract's tube (VTK, STL): per station the arc length, permanent and largest temporary
+ * radius, the largest principal wall strain (has_eps), the centreline point, tangent and normal
+ * (3 numbers each), in one owned buffer. Filled from the tract stage's typed results or read
+ * from a stored document's tract (and strain) sections. */
+typedef struct wt_tube_src {
+    size_t n;
+    double *s, *rp, *rt, *eps, *c, *T, *N;
+    int has_eps;
+    double *buf;
+} wt_tube_src;
+/* so may be NULL. Errors: WT_ENODATA (fewer than 2 stations), WT_EPARSE (a station without its
+ * point or frame), WT_ENOMEM. */
+wt_status wt__tube_src_typed(const wt_tract *t, const wt_strain_out *so, wt_tube_src *v, wt_error *err);
+void wt__tube_src_free(wt_tube_src *v);
+
+/* What one export is written from: the section object (JSON, CSV), and the typed views of the
+ * formats that have them (each NULL when not given: tube for the tract's VTK and STL, traj for
+ * the trajectory's VTK, bleed for Pulse and BioGears). */
+typedef struct wt_export_src {
+    json_t *sec;
+    const char *section;
+    const wt_tube_src *tube;
+    const wt_traj *traj;
+    const wt_bleed_src *bleed;
+} wt_export_src;
+/* WT_ENOTFOUND when the section is not present, WT_EUNSUPPORTED when the table of sections
+ * does not offer f for it. */
+wt_status wt__export_check(const char *section, wt_format f, int present, wt_error *err);
+/* Writes src in format f into a malloc'd buffer (as wt_report_export). */
+wt_status wt__export_write(const wt_export_src *src, wt_format f, char **buf, size_t *len, wt_error *err);
 
 #endif

@@ -1,0 +1,64 @@
+/* result_export.c - wt_result_export(): a section of a result in one of its formats, written
+ * from the result's typed stage results (result_data.h): the tract's tube (VTK, STL) from the
+ * tract and strain stages, the trajectory's path (VTK) from its record, the Pulse and BioGears
+ * scenarios from the bleeding stage. JSON and CSV are the section object of the result document
+ * (result_json.c, built once from the same typed results). The bytes are those wt_report_export
+ * writes from the document.
+ */
+#include <stdlib.h>
+
+#include "report.h"
+#include "result_data.h"
+
+/* Whether the result has section id (as its document has the member). */
+static int has_section(const wt_result *r, wt_section_id id)
+{
+    switch (id) {
+    case WT_SECTION_PENETRATION:
+    case WT_SECTION_RETARDATION: return r->has_projectile;
+    case WT_SECTION_BODY:
+    case WT_SECTION_TRAJECTORY: return r->has_projectile && WT__RESULT_ASKED(r, id);
+    case WT_SECTION_TRACT: return r->tract.tract && WT__RESULT_ASKED(r, id);
+    case WT_SECTION_STRAIN: return r->tract.strain != NULL;
+    case WT_SECTION_BLEEDING: return r->tract.bleeding != NULL;
+    case WT_SECTION_WAVES: return r->waves != NULL;
+    case WT_SECTION_SOLVER: return 1;
+    default: return 0;
+    }
+}
+
+wt_status wt_result_export(const wt_result *r, const char *section, wt_format f, char **buf, size_t *len,
+                           wt_error *err)
+{
+    *buf = NULL;
+    *len = 0;
+    const wt_section *row = wt_section_find(section);
+    wt_section_id id = (wt_section_id)WT_SECTION_COUNT;
+    for (size_t i = 0; row && i < WT_SECTION_COUNT; i++)
+        if (wt_section_at(i) == row) id = (wt_section_id)i;
+    wt_status s = wt__export_check(section, f, row && has_section(r, id), err);
+    if (s != WT_OK) return s;
+    wt_export_src src = {NULL, section, NULL, NULL, NULL};
+    wt_tube_src tube = {0};
+    wt_bleed_src bleed;
+    wt_traj own;
+    wt__traj_init(&own);
+    if (f == WT_FMT_JSON || f == WT_FMT_CSV) {
+        json_t *doc = wt_result_json(r);
+        if (!doc) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
+        src.sec = json_object_get(doc, section);
+    } else if (id == WT_SECTION_TRACT) {
+        s = wt__tube_src_typed(r->tract.tract, r->tract.strain, &tube, err);
+        src.tube = &tube;
+    } else if (id == WT_SECTION_TRAJECTORY) {
+        src.traj = wt__result_record(r, &own, &s);
+        if (s != WT_OK) s = wt_error_set(err, s, "", "out of memory");
+    } else if (id == WT_SECTION_BLEEDING) {
+        wt__bleed_src_typed(r->tract.bleeding, &bleed);
+        src.bleed = &bleed;
+    }
+    if (s == WT_OK) s = wt__export_write(&src, f, buf, len, err);
+    wt__tube_src_free(&tube);
+    wt__traj_clear(&own);
+    return s;
+}
