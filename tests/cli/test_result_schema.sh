@@ -2,7 +2,9 @@
 # tests/cli/test_result_schema.sh - schema/result.schema.json (JSON Schema 2020-12): the
 # result of every example case and of the no-penetration, perforation and ricochet cases
 # validates against it; each section has its one shape whatever the outcome; documents that
-# break the contract are refused; the blood-loss example reads every result.
+# break the contract are refused; the table of sections (`wt sections`) names every key of the
+# schema with the unit of its description and no other (tests/lib/check_table_schema.py); the
+# blood-loss example reads every result.
 # Python: Debian's /usr/bin/python3 with python3-jsonschema (deploy/deps.sh test group).
 set -u
 : "${WT_BIN:=bin}"
@@ -93,6 +95,28 @@ check "wt run refuses the bare-number yaw (exit 2, code unit, at /impact/yaw, su
 $wt run "$tmp/x-vel.json" > /dev/null 2> "$tmp/x-vel.err"
 check "wt run refuses a unit-less velocity string (exit 2, at /impact/velocity)" \
     "[ $? -eq 2 ] && jq -e '.error | .code == \"unit\" and .path == \"/impact/velocity\"' $tmp/x-vel.err > /dev/null"
+
+# one description of the result: the table of sections (`wt sections`, every key with its unit,
+# nested keys as paths) and the schema name the same keys with the same units
+$wt sections > "$tmp/table.json"
+if $py tests/lib/check_table_schema.py "$tmp/table.json" schema/result.schema.json > "$tmp/tab.out" 2>&1; then
+    ok "the table of sections and the schema agree: $(tail -1 "$tmp/tab.out")"
+else
+    nok "the table of sections and the schema agree"; sed 's/^/# /' "$tmp/tab.out" | head -20
+fi
+check "the table names nested keys (penetration threshold/static_limit_mps in m/s, waves stations/*/u_m in m)" \
+    "jq -e '(.[] | select(.name == \"penetration\") | .keys[] | select(.key == \"threshold/static_limit_mps\") | .unit == \"m/s\")
+            and (.[] | select(.name == \"waves\") | .keys[] | select(.key == \"stations/*/u_m\") | .unit == \"m\")' $tmp/table.json > /dev/null"
+jq '(.[] | select(.name == "body") | .keys[] | select(.key == "mass_kg") | .unit) = "g"' "$tmp/table.json" > "$tmp/tab-unit.json"
+jq '[.[] | .keys |= map(select(.key != "threshold/sigma_c_pa"))]' "$tmp/table.json" > "$tmp/tab-missing.json"
+jq '(.properties.body.properties.colour) = {"type": "string", "description": "paint"}' schema/result.schema.json > "$tmp/schema-extra.json"
+$py tests/lib/check_table_schema.py "$tmp/tab-unit.json" schema/result.schema.json > "$tmp/t1.out"
+check "a table unit the schema does not give is refused (body.mass_kg in g)" "[ $? -eq 1 ] && grep -q 'body.mass_kg: unit' $tmp/t1.out"
+$py tests/lib/check_table_schema.py "$tmp/tab-missing.json" schema/result.schema.json > "$tmp/t2.out"
+check "a schema key the table lacks is refused (penetration threshold/sigma_c_pa)" \
+    "[ $? -eq 1 ] && grep -q 'penetration.threshold/sigma_c_pa: in the schema, not in the table' $tmp/t2.out"
+$py tests/lib/check_table_schema.py "$tmp/table.json" "$tmp/schema-extra.json" > "$tmp/t3.out"
+check "a schema key without a table row is refused (body.colour)" "[ $? -eq 1 ] && grep -q 'body.colour: in the schema, not in the table' $tmp/t3.out"
 
 # the blood-loss example reads every result with a tract
 for b in lv-bleeding sphere-gelatin10-tract no-penetration perforation ricochet; do

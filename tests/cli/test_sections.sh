@@ -1,8 +1,8 @@
 #!/bin/sh
 # tests/cli/test_sections.sh - every example's result against the table of sections (`wt
 # sections`, solver/output/sections.c): each top-level member is a section of the table, each
-# key of a section is one of the table's keys for it, and a key with a unit ends in that unit's
-# suffix; `wt run --section` refuses a section or a format the table does not have.
+# key of a section is one of the table's keys for it, and a key with a unit (nested keys too,
+# named by their path) ends in that unit's suffix; `wt run --section` refuses a section or a format the table does not have.
 set -u
 : "${WT_BIN:=bin}"
 wt=$WT_BIN/wt
@@ -21,7 +21,8 @@ check "outputs come first, as a case names them" \
 cat > "$tmp/suffix.json" <<'J'
 {"m": "_m", "m/s": "_mps", "s": "_s", "rad": "_rad", "J": "_j", "kg": "_kg", "m3": "_m3", "m2": "_m2",
  "kg/m3": "_kgpm3", "kg m2": "_kgm2", "N": "_n", "N m": "_nm", "rad/s": "_radps", "Pa": "_pa",
- "m3/s": "_m3ps", "m3/(Pa s)": "_m3ppas", "Pa s": "_pas", "Hz": "_hz"}
+ "m3/s": "_m3ps", "m3/(Pa s)": "_m3ppas", "Pa s": "_pas", "Hz": "_hz", "m/s2": "_mps2", "1/s": "_per_s",
+ "1/m": "_per_m", "J/m": "_jpm", "J/m2": "_jpm2"}
 J
 check "every unit of the table has its suffix and every key ends in it" \
     "jq -e --slurpfile sx $tmp/suffix.json '[.[].keys[] | select(.unit != null and .unit != \"1\")]
