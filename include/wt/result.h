@@ -60,10 +60,14 @@ typedef enum wt_section_id {
     WT_SECTION_COUNT
 } wt_section_id;
 
-/* A top-level key of a section: its name ("depth_m"; "key_point_*_m" stands for a numbered
- * family), the SI unit of its number or of each element of its series ("m", "m/s", "1" for a
- * pure number; NULL for text, flags, counts and nested objects), and a short description (may
- * be NULL). */
+/* A key of a section: its name ("depth_m"), or for a nested key its path inside the section,
+ * members joined by '/' ("threshold/static_limit_mps"), the member "*" standing for every
+ * element of an array (the entry depth of each layer crossed: layers, *, entry_depth_m so
+ * joined); "key_point_*_m" stands for a numbered family.
+ * unit: the SI unit of its number or of each element of its series ("m", "m/s", "m3", "1" for
+ * a pure number; NULL for text, flags, counts and objects), the same as the unit its
+ * description in schema/result.schema.json ends with (there "m^3", "dimensionless"); what: a
+ * short description (may be NULL). */
 typedef struct wt_section_key {
     const char *key;
     const char *unit;

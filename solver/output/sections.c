@@ -1,13 +1,17 @@
 /* sections.c - the one table of the result's sections (include/wt/result.h, wt_section): each
  * section's name, the stage that writes it, whether a case may ask for it as an output (and the
- * server serves it), the export formats it offers and its top-level keys with their SI units.
+ * server serves it), the export formats it offers and every one of its keys with its SI unit,
+ * nested keys by their path in the section ("threshold/static_limit_mps"; the member "*" for
+ * the elements of an array, include/wt/result.h).
  *
  * Read by the case parser (the names of "outputs"), by wt_run (the section names it writes), by
- * the exporter (which formats a section offers), by the server's route list, by `wt run
- * --section` and by the tests that check every example's result against it. A key's unit is
- * the SI unit of the number or of each element of the series it holds ("1" for a pure number),
- * NULL for text, flags, counts and nested objects; the key ends in the unit's suffix
- * (docs/architecture.md: "m" -> "_m", "m/s" -> "_mps", ...).
+ * the exporters (which formats a section offers), by the server's route list, by `wt run
+ * --section` and by the tests: tests/cli/test_sections.sh checks every example's result
+ * against it, tests/cli/test_result_schema.sh checks schema/result.schema.json against it (the
+ * same keys, each with the unit its description gives). A key's unit is the SI unit of the
+ * number or of each element of the series it holds ("1" for a pure number), NULL for text,
+ * flags, counts and objects; the key ends in the unit's suffix (docs/architecture.md: "m" ->
+ * "_m", "m/s" -> "_mps", ...).
  */
 #include <stddef.h>
 #include <string.h>
