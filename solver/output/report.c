@@ -1,4 +1,7 @@
-/* report.c - result-section builders and exports (see report.h).
+/* report.c - result-section builders and exports (see report.h). The tract's tube and the
+ * trajectory's path are written from typed views (wt_tube_src, the trajectory record), filled
+ * from the stage results by result_export.c or read here from a stored document; CSV and the
+ * path VTK of a stored document are written from the section object.
  *
  * CSV: the equal-length arrays of a section become columns (a series of 3-vectors becomes
  * three columns, "position_m" -> "position_x_m", "position_y_m", "position_z_m"); scalar
@@ -605,9 +608,14 @@ wt_status wt__export_write(const wt_export_src *src, wt_format f, char **buf, si
             : src->traj   ? export_vtk_traj(src->traj, &b, err)
                           : export_vtk_polyline(src->sec, src->section, &b, err);
         break;
-    case WT_FMT_STL: s = export_stl(src->tube, &b, err); break;
-    case WT_FMT_PULSE: return wt__export_pulse(src->bleed, buf, len, err);
-    case WT_FMT_BIOGEARS: return wt__export_biogears(src->bleed, buf, len, err);
+    case WT_FMT_STL:
+        s = src->tube ? export_stl(src->tube, &b, err)
+                      : wt_error_set(err, WT_EUNSUPPORTED, "", "the '%s' section has no surface to write as STL", src->section);
+        break;
+    case WT_FMT_PULSE:
+    case WT_FMT_BIOGEARS:
+        if (!src->bleed) return wt_error_set(err, WT_EUNSUPPORTED, "", "the '%s' section has no bleeding flow", src->section);
+        return f == WT_FMT_PULSE ? wt__export_pulse(src->bleed, buf, len, err) : wt__export_biogears(src->bleed, buf, len, err);
     default: s = wt_error_set(err, WT_EUNSUPPORTED, "", "unknown format %d", (int)f); break;
     }
     if (s == WT_OK && b.failed) s = wt_error_set(err, WT_ENOMEM, "", "out of memory");

@@ -5,7 +5,9 @@
  * crossed when delta(v_in) > L, leaving at v_out = delta^-1(delta(v_in) - L). Samples are
  * uniform in time; within a layer v(t) is the closed-form inverse of T, and the depth follows
  * from v(t) and the known time left to stop (wt__retard_motion_at: delta and T of the layer's
- * entry computed once), with nothing allocated beyond the result's arrays.
+ * entry computed once), with nothing allocated beyond the result's arrays. wt__traj1d_record
+ * turns the solution into the trajectory record the later stages and the writers read (the
+ * centre on the line of flight, the body axis along it), only when one of them asks.
  */
 #include "traj1d.h"
 
