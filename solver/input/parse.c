@@ -353,7 +353,10 @@ wt_status wt__parse_vec3(wt_parser *p, json_t *obj, const char *key, wt_dim dim,
     if (flags & WT_P_UNIT_VECTOR) {
         double n = sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
         if (!(n > 0) || !isfinite(n)) return wt__parser_fail(p, key, WT_ERANGE, "must not be the zero vector");
-        for (int i = 0; i < 3; i++) out[i] /= n;
+        /* a vector of unit length to the 15 digits of the resolved case is kept as given, so
+         * that the resolved case parses to itself (dividing again moves the last digit) */
+        if (fabs(n - 1) > WT__UNIT_TOL)
+            for (int i = 0; i < 3; i++) out[i] /= n;
     }
     wt__res_vec3(res, key, out);
     return WT_OK;
@@ -386,5 +389,15 @@ wt_status wt__parse_object(wt_parser *p, json_t *obj, const char *key, unsigned 
     }
     if (!json_is_object(v)) return wt__parser_fail(p, key, WT_EINVAL, "must be an object");
     *sub = v;
+    return WT_OK;
+}
+
+wt_status wt__parse_document(const char *text, size_t len, size_t max, const char *what, json_t **doc, wt_error *err)
+{
+    *doc = NULL;
+    if (len > max) return wt_error_set(err, WT_ETOOBIG, "", "the %s is %zu bytes, over the limit of %zu", what, len, max);
+    json_error_t je;
+    *doc = json_loadb(text, len, JSON_REJECT_DUPLICATES, &je);
+    if (!*doc) return wt_error_set(err, WT_EJSON, "", "malformed JSON at line %d column %d: %s", je.line, je.column, je.text);
     return WT_OK;
 }
