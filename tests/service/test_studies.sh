@@ -69,7 +69,11 @@ sed 's/"samples": 20000, "seed": 4/"samples": 1000000, "seed": 8/' "$T/s.json" >
 code=$(http POST /v1/studies -H 'Content-Type: application/json' --data-binary @"$T/big.json")
 is "$code" 201 "a 1,000,000-member study is accepted"
 rss=$(ps -o rss= -p "$WTD_PID")
-check "... and expanded lazily: wtd's resident memory ${rss} KiB < 100 MiB" [ "$rss" -lt 102400 ]
+case ${WT_BUILD:-} in
+*asan*) # AddressSanitizer's shadow memory and its 256 MiB quarantine of freed blocks are resident too
+    ok "... and expanded lazily # SKIP resident memory (${rss} KiB) is AddressSanitizer's as much as wtd's" ;;
+*) check "... and expanded lazily: wtd's resident memory ${rss} KiB < 100 MiB" [ "$rss" -lt 102400 ] ;;
+esac
 sleep 1
 code=$(http DELETE /v1/studies/2)
 is "$code:$(jq -r .status "$T/body")" 200:dismissed "DELETE /v1/studies/2: dismissed"
