@@ -60,6 +60,8 @@ typedef struct pg_store {
     int64_t start_id;   /* writer thread only */
     int notify_work;    /* writer thread: the open transaction added accepted work */
     wtd_store_listener lis;
+    int lis_busy;       /* the listener thread is using a copy of lis (callbacks may run) */
+    pthread_cond_t lis_idle;
     pthread_mutex_t rmu;
     pthread_cond_t rfree;
     rconn *free_readers;
@@ -713,6 +715,7 @@ static void *listener_main(void *arg)
     pthread_mutex_lock(&s->mu);
     while (!s->stopping) {
         wtd_store_listener l = s->lis;
+        s->lis_busy = 1; /* until the lock is taken again: pg_set_listener waits for it */
         pthread_mutex_unlock(&s->mu);
         double now = wtd_mono_s();
         int work = 0;
@@ -739,6 +742,8 @@ static void *listener_main(void *arg)
         }
         if (work && l.wake) l.wake(l.user);
         pthread_mutex_lock(&s->mu);
+        s->lis_busy = 0;
+        pthread_cond_broadcast(&s->lis_idle);
     }
     pthread_mutex_unlock(&s->mu);
     PQfinish(c);
@@ -749,6 +754,9 @@ static void pg_set_listener(wtd_store *base, const wtd_store_listener *l)
 {
     pg_store *s = (pg_store *)base;
     pthread_mutex_lock(&s->mu);
+    /* a callback of the listener in use may still run: once this returns, none of the old
+     * listener's runs any more, so that its user (the job queue) can be freed */
+    while (s->lis_busy) pthread_cond_wait(&s->lis_idle, &s->mu);
     s->lis = *l;
     pthread_mutex_unlock(&s->mu);
 }
@@ -786,6 +794,7 @@ static wtd_rc pg_open(const wtd_store_config *cfg, wtd_store **out, wtd_err *e)
     pthread_mutex_init(&s->mu, NULL);
     pthread_cond_init(&s->have_work, NULL);
     pthread_cond_init(&s->room, NULL);
+    pthread_cond_init(&s->lis_idle, NULL);
     pthread_mutex_init(&s->rmu, NULL);
     pthread_cond_init(&s->rfree, NULL);
     wtd_rc rc = (s->w = connect_to(s, e)) ? migrate(s->w, &s->version, e) : (e ? e->rc : WTD_EUNAVAILABLE);
@@ -848,6 +857,7 @@ static void pg_close(wtd_store *base)
     pthread_mutex_destroy(&s->mu);
     pthread_cond_destroy(&s->have_work);
     pthread_cond_destroy(&s->room);
+    pthread_cond_destroy(&s->lis_idle);
     pthread_mutex_destroy(&s->rmu);
     pthread_cond_destroy(&s->rfree);
     free(s);
