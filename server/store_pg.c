@@ -61,6 +61,7 @@ typedef struct pg_store {
     int notify_work;    /* writer thread: the open transaction added accepted work */
     wtd_store_listener lis;
     int lis_busy;       /* the listener thread is using a copy of lis (callbacks may run) */
+    unsigned lis_gen, lis_copy_gen; /* lis changes; the change the copy in use was taken at */
     pthread_cond_t lis_idle;
     pthread_mutex_t rmu;
     pthread_cond_t rfree;
@@ -715,6 +716,7 @@ static void *listener_main(void *arg)
     pthread_mutex_lock(&s->mu);
     while (!s->stopping) {
         wtd_store_listener l = s->lis;
+        s->lis_copy_gen = s->lis_gen;
         s->lis_busy = 1; /* until the lock is taken again: pg_set_listener waits for it */
         pthread_mutex_unlock(&s->mu);
         double now = wtd_mono_s();
@@ -756,8 +758,9 @@ static void pg_set_listener(wtd_store *base, const wtd_store_listener *l)
     pthread_mutex_lock(&s->mu);
     /* a callback of the listener in use may still run: once this returns, none of the old
      * listener's runs any more, so that its user (the job queue) can be freed */
-    while (s->lis_busy) pthread_cond_wait(&s->lis_idle, &s->mu);
     s->lis = *l;
+    unsigned gen = ++s->lis_gen;
+    while (s->lis_busy && s->lis_copy_gen != gen) pthread_cond_wait(&s->lis_idle, &s->mu);
     pthread_mutex_unlock(&s->mu);
 }
 
