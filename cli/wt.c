@@ -129,8 +129,10 @@ wt_status read_input(const char *path, size_t max, char **buf, size_t *len, wt_e
 
 int print_json(json_t *o)
 {
-    int rc = json_dumpf(o, stdout, JSON_INDENT(2) | JSON_REAL_PRECISION(12)) == 0 ? 0 : 1;
-    putchar('\n');
+    size_t n;
+    char *t = wt_json_text(o, WT_JSON_INDENT(2), WT_REAL_SHORTEST, &n);
+    int rc = t && fwrite(t, 1, n, stdout) == n && putchar('\n') != EOF ? 0 : 1;
+    free(t);
     return rc;
 }
 

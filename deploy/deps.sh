@@ -12,8 +12,9 @@ set -eu
 
 build_pkgs="gcc libc6-dev make pkg-config git ca-certificates libgsl-dev libjansson-dev libmicrohttpd-dev libsqlite3-dev libpq-dev nettle-dev libplplot-dev"
 # postgresql: the server binaries (under `pg_config --bindir`) that the service tests run as
-# their own throw-away cluster; util-linux: setpriv, to run initdb as the postgres user.
-test_pkgs="curl jq python3 python3-jsonschema python3-protobuf protobuf-compiler libxml2-utils sqlite3 procps postgresql util-linux"
+# their own throw-away cluster; util-linux: setpriv, to run initdb as the postgres user;
+# python3-vtk9: VTK's own readers, which tests/cli/test_vtk.sh opens every VTK export with.
+test_pkgs="curl jq python3 python3-jsonschema python3-protobuf python3-vtk9 protobuf-compiler libxml2-utils sqlite3 procps postgresql util-linux"
 bench_pkgs="wrk"
 lint_pkgs="cppcheck"
 browser_pkgs="libjs-three libjs-chart.js chromium nodejs npm"

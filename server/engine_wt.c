@@ -42,7 +42,7 @@ static char *methods_of(json_t *result)
         if (json_is_string(model)) json_object_set(o, "model", model);
         json_object_set_new(m, k, o);
     }
-    char *text = wtd_json_dump(m, WTD_JSON_SORT, 17);
+    char *text = wtd_json_dump(m, WTD_JSON_SORT, WTD_REAL_SHORTEST);
     json_decref(m);
     return text;
 }

@@ -336,7 +336,7 @@ static void solve(wtd_jobs *q, slot *s, job_run *r)
     if (r->st == WT_OK) {
         if (eng->used) {
             json_t *used = eng->used(r->c);
-            if (used) r->used = wtd_json_dump(used, 0, 17);
+            if (used) r->used = wtd_json_dump(used, 0, WTD_REAL_SHORTEST);
             json_decref(used);
         }
         r->st = eng->run(r->c, &r->result, &r->methods, &r->pg);

@@ -42,7 +42,7 @@ char *wtd_provenance_static(const wtd_engine *eng, const char *host, int64_t sta
                             "job_hash_of", "SHA-256 of the canonical resolved case, a NUL byte, then the solver version",
                             "library", lib ? lib : json_object());
     if (!doc) return NULL;
-    char *text = json_dumps(doc, JSON_COMPACT | JSON_SORT_KEYS | JSON_REAL_PRECISION(17));
+    char *text = wtd_json_dump(doc, WTD_JSON_SORT, WTD_REAL_SHORTEST);
     json_decref(doc);
     return text;
 }

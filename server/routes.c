@@ -437,7 +437,7 @@ static wtd_rc submit(wtd_app *app, wtd_req *req, wtd_resp *resp)
     if (st != WT_OK) {
         const char *msg = err.message[0] ? err.message : wt_strerror(st);
         if (st == WT_EJSON) wtd_resp_error(resp, 400, wt_status_code(st), NULL, "%s", msg);
-        else if (st == WT_ETOOBIG) wtd_resp_error(resp, 413, "payload-too-large", NULL, "%s", msg);
+        else if (st == WT_ETOOBIG) wtd_resp_error(resp, 413, wt_status_code(st), NULL, "%s", msg);
         else if (st == WT_ENOMEM) out_of_memory(resp, "parsing the case");
         else wtd_resp_error(resp, 422, wt_status_code(st), err.path, "%s", msg);
         return WTD_DONE;

@@ -125,7 +125,7 @@ void wtd_buf_free(wtd_buf *b)
 
 char *wtd_json_text(const json_t *v, int sort)
 {
-    return wtd_json_dump(v, sort ? WTD_JSON_SORT : 0, 17); /* json_dumps()'s text, faster */
+    return wtd_json_dump(v, sort ? WTD_JSON_SORT : 0, WTD_REAL_SHORTEST); /* bin/wt's numbers */
 }
 
 int64_t wtd_parse_id(const char *s, size_t len)

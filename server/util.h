@@ -34,7 +34,7 @@ int wtd_buf_add(wtd_buf *b, const void *p, size_t n);
 int wtd_buf_printf(wtd_buf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void wtd_buf_free(wtd_buf *b);
 
-/* Compact JSON text of v (sorted keys when sort is nonzero, reals with 17 digits); caller
+/* Compact JSON text of v (sorted keys when sort is nonzero, reals in the shortest form that reads back, as bin/wt prints them); caller
  * frees. NULL on failure. v is borrowed. */
 char *wtd_json_text(const json_t *v, int sort);
 

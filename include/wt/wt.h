@@ -23,6 +23,7 @@
 #include <wt/calibration.h>
 #include <wt/case.h>
 #include <wt/csv.h>
+#include <wt/jsontext.h>
 #include <wt/materials.h>
 #include <wt/mesh.h>
 #include <wt/result.h>

@@ -23,7 +23,7 @@ static const struct {
     [WT_EIO] = {"io", "input/output error"},
     [WT_ENOTFOUND] = {"not-found", "not found"},
     [WT_EPARSE] = {"malformed", "malformed document"},
-    [WT_ETOOBIG] = {"too-big", "input too large"},
+    [WT_ETOOBIG] = {"payload-too-large", "input too large"}, /* HTTP 413's code (DESIGN.md) */
     [WT_EUNSUPPORTED] = {"unsupported", "not supported"},
     [WT_ENODATA] = {"no-data", "the section has no data for this format"},
     [WT_EJSON] = {"malformed-json", "the document is not JSON"},

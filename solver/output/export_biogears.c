@@ -26,6 +26,7 @@
 #include <string.h>
 
 #include "bleed_schedule.h"
+#include <wt/jsontext.h>
 
 /* The XML-safe value of a string member, or dflt. */
 static const char *xml_name(json_t *v, const char *dflt)
@@ -37,8 +38,10 @@ static const char *xml_name(json_t *v, const char *dflt)
 
 static void hemorrhage(FILE *f, const char *comp, double rate_mlpmin)
 {
-    fprintf(f, "    <Action xsi:type=\"HemorrhageData\" Compartment=\"%s\">\n      <InitialRate value=\"%.17g\" unit=\"mL/min\"/>\n"
-               "    </Action>\n", comp, rate_mlpmin);
+    char v[32];
+    wt_real_text(rate_mlpmin, WT_REAL_SHORTEST, v);
+    fprintf(f, "    <Action xsi:type=\"HemorrhageData\" Compartment=\"%s\">\n      <InitialRate value=\"%s\" unit=\"mL/min\"/>\n"
+               "    </Action>\n", comp, v);
 }
 
 wt_status wt__export_biogears(json_t *sec, char **buf, size_t *len, wt_error *err)
@@ -61,8 +64,9 @@ wt_status wt__export_biogears(json_t *sec, char **buf, size_t *len, wt_error *er
                "  <InitialParameters>\n    <PatientFile>%s</PatientFile>\n  </InitialParameters>\n  <Actions>\n", patient);
     for (size_t i = 0; i < sch.n; i++) {
         hemorrhage(f, comp, sch.iv[i].rate * 6e7);
-        fprintf(f, "    <Action xsi:type=\"AdvanceTimeData\">\n      <Time value=\"%.17g\" unit=\"s\"/>\n    </Action>\n",
-                ((double)sch.iv[i].steps - 0.5) * sch.dt);
+        char t[32];
+        wt_real_text(((double)sch.iv[i].steps - 0.5) * sch.dt, WT_REAL_SHORTEST, t);
+        fprintf(f, "    <Action xsi:type=\"AdvanceTimeData\">\n      <Time value=\"%s\" unit=\"s\"/>\n    </Action>\n", t);
     }
     hemorrhage(f, comp, 0.0);
     fprintf(f, "  </Actions>\n</Scenario>\n");

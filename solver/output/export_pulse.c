@@ -33,6 +33,7 @@
 #include <string.h>
 
 #include "bleed_schedule.h"
+#include <wt/jsontext.h>
 
 static json_t *hemorrhage(const char *compartment, double rate_mlps)
 {
@@ -75,7 +76,7 @@ wt_status wt__export_pulse(json_t *sec, char **buf, size_t *len, wt_error *err)
     json_array_append_new(acts, hemorrhage(comp, 0.0));
     json_object_set_new(doc, "AnyAction", acts);
     wt__bleed_schedule_free(&sch);
-    char *text = json_dumps(doc, JSON_INDENT(1) | JSON_REAL_PRECISION(17));
+    char *text = wt_json_text(doc, WT_JSON_INDENT(1), WT_REAL_SHORTEST, NULL);
     json_decref(doc);
     if (!text) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
     *buf = text;

@@ -113,8 +113,11 @@ static void sb_printf(sbuf *b, const char *fmt, ...)
 
 static void sb_number(sbuf *b, json_t *v)
 {
-    if (json_is_number(v))
-        sb_printf(b, "%.10g", json_number_value(v));
+    char t[32];
+    if (json_is_integer(v))
+        sb_printf(b, "%" JSON_INTEGER_FORMAT, json_integer_value(v));
+    else if (json_is_real(v) && wt_real_text(json_real_value(v), WT_REAL_SHORTEST, t) > 0)
+        sb_printf(b, "%s", t);
     else if (json_is_string(v))
         sb_printf(b, "%s", json_string_value(v));
 }
@@ -429,7 +432,7 @@ wt_status wt_report_export(json_t *result, const char *section, wt_format f, cha
     wt_status s = WT_OK;
     switch (f) {
     case WT_FMT_JSON: {
-        char *t = json_dumps(sec, JSON_INDENT(1) | JSON_REAL_PRECISION(12));
+        char *t = wt_json_text(sec, WT_JSON_INDENT(2), WT_REAL_SHORTEST, NULL);
         if (!t) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
         *buf = t;
         *len = strlen(t);

@@ -10,6 +10,7 @@
 #include <jansson.h>
 #include <stddef.h>
 
+#include <wt/jsontext.h>
 #include <wt/result.h>
 
 #include <wt/base.h>
