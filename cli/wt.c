@@ -1,6 +1,7 @@
 /* cli.c - bin/wt, the command-line front end of libwt.
  *
- *   wt run [--section NAME --format json|csv|vtk|stl|pulse|biogears] CASE.json   solve; result on stdout
+ *   wt run [--section NAME --format json|csv|vtk|stl|pulse|biogears|tar [--dir DIR]] CASE.json   solve; result on stdout
+ *                                (--dir: the files of a tar time series written to DIR instead)
  *   wt run --summary [--units si|imperial] CASE.json   a short summary, 4 significant digits
  *   wt COMMAND --help            what a command does
  *   wt validate CASE.json        print the resolved case (SI, defaults filled)
@@ -18,6 +19,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "cli.h"
 #include <wt/base64.h>
@@ -30,10 +32,14 @@
 static const struct command_help {
     const char *name, *synopsis, *text;
 } help_table[] = {
-    {"run", "wt run [--section NAME --format FMT | --summary [--units si|imperial]] CASE.json",
+    {"run", "wt run [--section NAME --format FMT [--dir DIR] | --summary [--units si|imperial]] CASE.json",
      "Solves the case and prints the result JSON (schema/result.schema.json), one section in a format\n"
-     "(NAME: penetration body trajectory tract strain bleeding waves; FMT: json csv vtk stl pulse biogears,\n"
+     "(NAME: penetration body trajectory tract strain bleeding waves; FMT: json csv vtk stl pulse biogears tar,\n"
      "as defined for the section), or a short summary to 4 significant digits in SI or imperial units.\n"
+     "VTK for ParaView: tract.vtk (the permanent tract with radii, materials and wall strains), strain.vtk\n"
+     "(cylinders at the strain offsets), tract.tar and trajectory.tar (the temporary cavity and the\n"
+     "projectile's surface over time: a .pvd collection of .vtp files; --dir DIR writes them to DIR,\n"
+     "made if missing, instead of a tar archive on standard output).\n"
      "CASE may be - for standard input."},
     {"validate", "wt validate CASE.json", "Prints the resolved case: SI values, every default filled."},
     {"calibrate", "wt calibrate [--select col=val,...] DATA.csv",
@@ -168,6 +174,33 @@ static int load_case(const char *path, wt_case **c)
     return 0;
 }
 
+/* Writes one file of a time series into the directory ctx. */
+static int write_file(void *ctx, const char *name, const char *data, size_t len)
+{
+    char path[4096];
+    if ((size_t)snprintf(path, sizeof path, "%s/%s", (const char *)ctx, name) >= sizeof path) return -1;
+    FILE *f = fopen(path, "wb");
+    if (!f) return -1;
+    int bad = fwrite(data, 1, len, f) != len;
+    return fclose(f) != 0 || bad ? -1 : 0;
+}
+
+/* The files of an archive format into dir (made when missing). */
+static int write_series(json_t *result, const char *section, int fmt, const char *dir)
+{
+    wt_error err = {0};
+    if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
+        wt_error_set(&err, WT_EIO, "", "cannot make %s: %s", dir, strerror(errno));
+        print_error(&err);
+        return 1;
+    }
+    if (wt_report_files(result, section, (wt_format)fmt, write_file, (void *)dir, &err) != WT_OK) {
+        print_error(&err);
+        return err.status == WT_EIO ? 1 : EXIT_INVALID;
+    }
+    return 0;
+}
+
 /* Prints the result as asked: the whole document, one section in a format, or the summary. */
 static int print_result(json_t *result, const char *section, int fmt, int units)
 {
@@ -201,11 +234,13 @@ static const char *section_list(void)
 
 static int cmd_run(int argc, char **argv)
 {
-    const char *section = NULL, *format = "json", *path = NULL, *units = NULL;
+    const char *section = NULL, *format = "json", *path = NULL, *units = NULL, *dir = NULL;
     int summary = 0;
     for (int i = 0; i < argc; i++) {
         if (strcmp(argv[i], "--section") == 0 && i + 1 < argc)
             section = argv[++i];
+        else if (strcmp(argv[i], "--dir") == 0 && i + 1 < argc)
+            dir = argv[++i];
         else if (strcmp(argv[i], "--format") == 0 && i + 1 < argc)
             format = argv[++i];
         else if (strcmp(argv[i], "--summary") == 0)
@@ -219,7 +254,8 @@ static int cmd_run(int argc, char **argv)
     }
     int fmt = wt_format_from_name(format);
     int usys = summary ? wt_unit_system_from_name(units ? units : "si") : -1;
-    if (!path || fmt < 0 || (fmt != WT_FMT_JSON && !section) || (summary && (section || usys < 0)) || (units && !summary))
+    if (!path || fmt < 0 || (fmt != WT_FMT_JSON && !section) || (summary && (section || usys < 0)) || (units && !summary) ||
+        (dir && fmt != WT_FMT_TAR))
         return usage("run");
     if (section) { /* the table of sections says what exists and which formats it offers */
         const wt_section *row = wt_section_find(section);
@@ -245,7 +281,7 @@ static int cmd_run(int argc, char **argv)
         print_error(&pg.err);
         return s == WT_EINVAL || s == WT_ERANGE || s == WT_EUNSUPPORTED ? EXIT_INVALID : 1;
     }
-    rc = print_result(wt_result_json(r), section, fmt, usys);
+    rc = dir ? write_series(wt_result_json(r), section, fmt, dir) : print_result(wt_result_json(r), section, fmt, usys);
     wt_result_free(r);
     return rc;
 }

@@ -90,10 +90,10 @@ static json_t *body_json(const wt_body *b)
     double I[3][3];
     wt__body_inertia(b, I);
     /* density is NaN (null) for the zero-thickness disc, whose volume is 0 */
-    return json_pack("{s:s,s:f,s:f,s:o,s:o,s:o,s:f}", "shape", wt__shape_names[wt__body_get_spec(b)->shape], "mass_kg",
+    return json_pack("{s:s,s:f,s:f,s:o,s:o,s:o,s:f,s:o}", "shape", wt__shape_names[wt__body_get_spec(b)->shape], "mass_kg",
                      wt__body_mass(b), "volume_m3", wt__body_volume(b), "density_kgpm3", wt__json_number(wt__body_density(b)),
                      "center_of_mass_m", wt__json_vec3(wt__body_center_of_mass(b)), "inertia_kgm2", wt__json_mat3(I),
-                     "presented_diameter_m", wt__body_presented_diameter(b));
+                     "presented_diameter_m", wt__body_presented_diameter(b), "surface", wt__body_surface_json(b));
 }
 
 static double threshold_of(const wt_threshold *t, wt_threshold_method m)

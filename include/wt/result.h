@@ -29,10 +29,11 @@ typedef enum wt_format {
     WT_FMT_STL,
     WT_FMT_PULSE,
     WT_FMT_BIOGEARS,
+    WT_FMT_TAR, /* a time series for ParaView: a ustar archive of a .pvd collection and its .vtp frames */
     WT_FMT_COUNT
 } wt_format;
 
-/* "json", "csv", "vtk", "stl", "pulse", "biogears" (NULL-terminated); and the media type of each. */
+/* "json", "csv", "vtk", "stl", "pulse", "biogears", "tar" (NULL-terminated); and the media type of each. */
 extern const char *const wt_format_names[];
 const char *wt_format_media_type(wt_format f);
 /* Format by its name (file extension), -1 when unknown. */
@@ -84,10 +85,20 @@ const char *const *wt_output_names(void);
 
 /* Exports result[section] in format f into a malloc'd buffer (*buf, *len; NUL-terminated for
  * text formats). Errors: WT_ENOTFOUND (no such section in the result), WT_EUNSUPPORTED
- * (format not offered by that section, by the table above, or a section without the series
- * the format needs). */
+ * (format not offered by that section, by the table above), WT_ENODATA (a section without the
+ * series the format needs). The VTK exports (solver/output/vtk.h): tract.vtk the permanent
+ * cavity tube with its radii, materials and wall strains; strain.vtk the offset cylinders;
+ * tract.tar the temporary cavity over time (cavity.pvd + cavity_NNNN.vtp); trajectory.tar the
+ * projectile's surface along its trajectory (projectile.pvd + projectile_NNNN.vtp; needs the
+ * body section). */
 wt_status wt_report_export(json_t *result, const char *section, wt_format f, char **buf, size_t *len,
                            wt_error *err);
+
+/* The files of an archive format (WT_FMT_TAR) one by one, in archive order: each(ctx, name,
+ * data, len) with a plain file name (no directory), returning 0 to go on (nonzero stops with
+ * WT_EIO). What `wt run --format tar --dir DIR` writes to DIR. */
+wt_status wt_report_files(json_t *result, const char *section, wt_format f,
+                          int (*each)(void *ctx, const char *name, const char *data, size_t len), void *ctx, wt_error *err);
 
 /* Calls each(ctx, section, format) for every section of result and every format that
  * wt_report_export answers with data for it (JSON always), in section then format order. */

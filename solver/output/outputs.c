@@ -7,6 +7,8 @@
 
 #include <wt/result.h>
 
+#include "report.h"
+
 void wt_report_outputs(json_t *result, void (*each)(void *ctx, const char *section, wt_format f), void *ctx)
 {
     for (size_t i = 0; wt_section_at(i); i++) {
@@ -17,8 +19,11 @@ void wt_report_outputs(json_t *result, void (*each)(void *ctx, const char *secti
             size_t len;
             wt_error err;
             wt_error_clear(&err);
+            /* a time series is megabytes: asked whether it has its data, not written */
             if (f == WT_FMT_JSON ||
-                (wt_section_offers(sec, (wt_format)f) && wt_report_export(result, sec->name, (wt_format)f, &buf, &len, &err) == WT_OK))
+                (wt_section_offers(sec, (wt_format)f) &&
+                 (f == WT_FMT_TAR ? wt__report_has_series(result, sec->name)
+                                  : wt_report_export(result, sec->name, (wt_format)f, &buf, &len, &err) == WT_OK)))
                 each(ctx, sec->name, (wt_format)f);
             free(buf);
         }

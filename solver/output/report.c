@@ -19,13 +19,14 @@
  */
 #include "report.h"
 #include "bleed_schedule.h"
+#include "vtk_view.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-const char *const wt_format_names[] = {"json", "csv", "vtk", "stl", "pulse", "biogears", NULL};
+const char *const wt_format_names[] = {"json", "csv", "vtk", "stl", "pulse", "biogears", "tar", NULL};
 
 const char *wt_format_media_type(wt_format f)
 {
@@ -36,6 +37,7 @@ const char *wt_format_media_type(wt_format f)
     case WT_FMT_CSV: return "text/csv";
     case WT_FMT_VTK: return "application/octet-stream";
     case WT_FMT_STL: return "model/stl";
+    case WT_FMT_TAR: return "application/x-tar";
     default: return "application/octet-stream";
     }
 }
@@ -199,221 +201,127 @@ static wt_status export_csv(json_t *sec, sbuf *b, wt_error *err)
     return WT_OK;
 }
 
-/* Legacy VTK (ASCII POLYDATA) of a section's polyline: the points are the 3-vector series
- * "centerline_m" (tract) or "position_m" (trajectory), joined in order by one line; every other
- * numeric series of the same length becomes point data (SCALARS), every other 3-vector series a
- * VECTORS field. Shared by the sections that have a centre line. */
-static wt_status export_vtk_polyline(json_t *sec, const char *section, sbuf *b, wt_error *err)
+/* Legacy VTK of a section's polyline: the points are the 3-vector series "centerline_m" (tract)
+ * or "position_m" (trajectory), joined in order by one line; the first other numeric series of
+ * the same length becomes the active scalars, every other numeric or 3-vector series a FIELD
+ * array (solver/output/vtk.c). */
+static wt_status export_vtk_polyline(json_t *sec, const char *section, char **buf, size_t *len, wt_error *err)
 {
     const char *pkey = json_object_get(sec, "centerline_m") ? "centerline_m" : "position_m";
     json_t *pts = json_object_get(sec, pkey);
     size_t n = json_array_size(pts);
     if (n < 2 || !is_vec3(json_array_get(pts, 0)))
         return wt_error_set(err, WT_EUNSUPPORTED, "", "the '%s' section has no centre line to write as VTK", section);
-    sb_printf(b, "# vtk DataFile Version 3.0\nwoundtract %s centre line (%s, m)\nASCII\nDATASET POLYDATA\nPOINTS %zu double\n",
-              section, pkey, n);
-    for (size_t i = 0; i < n; i++) {
-        json_t *p = json_array_get(pts, i);
-        sb_printf(b, "%.10g %.10g %.10g\n", json_number_value(json_array_get(p, 0)), json_number_value(json_array_get(p, 1)),
-                  json_number_value(json_array_get(p, 2)));
+    wt__vtk_poly p = {0};
+    p.x = malloc(3 * n * sizeof *p.x);
+    p.station = malloc(n * sizeof *p.station);
+    p.line = malloc(n * sizeof *p.line);
+    double *vals = malloc(3 * n * sizeof *vals);
+    p.failed = !p.x || !p.station || !p.line || !vals;
+    for (size_t i = 0; !p.failed && i < n; i++) {
+        json_t *e = json_array_get(pts, i);
+        for (size_t d = 0; d < 3; d++) p.x[3 * i + d] = json_number_value(json_array_get(e, d));
+        p.station[i] = p.line[i] = i;
     }
-    sb_printf(b, "LINES 1 %zu\n%zu", n + 1, n);
-    for (size_t i = 0; i < n; i++) sb_printf(b, " %zu", i);
-    sb_printf(b, "\nPOINT_DATA %zu\n", n);
+    p.np = p.cap = p.nline = n;
     const char *key;
     json_t *v;
     json_object_foreach(sec, key, v) {
-        if (!json_is_array(v) || json_array_size(v) != n || strcmp(key, pkey) == 0) continue;
+        if (p.failed || !json_is_array(v) || json_array_size(v) != n || strcmp(key, pkey) == 0) continue;
         json_t *first = json_array_get(v, 0);
-        if (is_vec3(first)) {
-            sb_printf(b, "VECTORS %s double\n", key);
-            for (size_t i = 0; i < n; i++) {
-                json_t *e = json_array_get(v, i);
-                sb_printf(b, "%.10g %.10g %.10g\n", json_number_value(json_array_get(e, 0)),
-                          json_number_value(json_array_get(e, 1)), json_number_value(json_array_get(e, 2)));
-            }
-        } else if (json_is_number(first)) {
-            sb_printf(b, "SCALARS %s double 1\nLOOKUP_TABLE default\n", key);
-            for (size_t i = 0; i < n; i++) sb_printf(b, "%.10g\n", json_number_value(json_array_get(v, i)));
+        int nc = is_vec3(first) ? 3 : json_is_number(first) ? 1 : 0;
+        if (!nc) continue;
+        for (size_t i = 0; i < n; i++) {
+            json_t *e = json_array_get(v, i);
+            for (int d = 0; d < nc; d++) vals[(size_t)nc * i + (size_t)d] = json_number_value(nc == 3 ? json_array_get(e, (size_t)d) : e);
+        }
+        /* the active scalars come first: a 3-vector array waits behind the first number series */
+        wt__vtk_station_array(&p, key, vals, nc, 0);
+        if (p.na >= 2 && p.a[0].ncomp == 3 && p.a[p.na - 1].ncomp == 1) {
+            wt__vtk_array t = p.a[0];
+            p.a[0] = p.a[p.na - 1];
+            p.a[p.na - 1] = t;
         }
     }
-    return WT_OK;
+    free(vals);
+    char title[96];
+    snprintf(title, sizeof title, "woundtract %s centre line (%s, m)", section, pkey);
+    *buf = wt__vtk_legacy(&p, title, len);
+    wt__vtk_poly_free(&p);
+    return *buf ? WT_OK : wt_error_set(err, WT_ENOMEM, "", "out of memory");
 }
 
-/* ---- tract: VTK and STL -------------------------------------------------------------------- */
-
-#define TRACT_RING 24
-
-typedef struct tube {
-    size_t n, m;         /* stations, points per ring */
-    double *x;           /* (n m + n) x 3 points: rings, then the centreline */
-    double *nrm;         /* normals, same layout */
-    double *rp, *rt, *sm, *eps; /* per station */
-    int has_eps;
-    size_t ntri;
-    unsigned (*tri)[3];
-} tube;
-
-static void tube_free(tube *t)
+/* tract.vtk, tract.stl, strain.vtk from the typed views (vtk_view.h). */
+static wt_status export_tube(json_t *result, const char *section, wt_format f, char **buf, size_t *len, wt_error *err)
 {
-    free(t->x);
-    free(t->nrm);
-    free(t->rp);
-    free(t->rt);
-    free(t->sm);
-    free(t->eps);
-    free(t->tri);
-}
-
-static int vec3_of(json_t *a, double v[3])
-{
-    if (!is_vec3(a)) return 0;
-    for (size_t i = 0; i < 3; i++) {
-        json_t *e = json_array_get(a, i);
-        if (!json_is_number(e)) return 0;
-        v[i] = json_number_value(e);
-    }
-    return 1;
-}
-
-static double num_or(json_t *v, double dflt) { return json_is_number(v) ? json_number_value(v) : dflt; }
-
-static wt_status tube_build(json_t *result, json_t *sec, tube *t, wt_error *err)
-{
-    memset(t, 0, sizeof *t);
-    json_t *c = json_object_get(sec, "centerline_m"), *rp = json_object_get(sec, "r_permanent_m"),
-           *rt = json_object_get(sec, "r_temporary_max_m"), *tg = json_object_get(sec, "tangent"),
-           *nm = json_object_get(sec, "normal"), *sm = json_object_get(sec, "s_m");
-    size_t n = json_array_size(c);
-    if (n < 2 || json_array_size(rp) != n || json_array_size(tg) != n || json_array_size(nm) != n ||
-        json_array_size(sm) != n || json_array_size(rt) != n)
-        return wt_error_set(err, WT_ENODATA, "", "the tract section has no tube to export (fewer than 2 stations)");
-    json_t *eps = NULL, *strain = json_object_get(result, "strain");
-    if (strain) eps = json_object_get(strain, "wall_max_principal_over_time");
-    t->has_eps = eps && json_array_size(eps) == n;
-    size_t m = TRACT_RING, np = n * m + n;
-    t->n = n;
-    t->m = m;
-    t->ntri = 2 * m * (n - 1) + 2 * m;
-    t->x = malloc(3 * np * sizeof *t->x);
-    t->nrm = malloc(3 * np * sizeof *t->nrm);
-    t->rp = malloc(n * sizeof(double));
-    t->rt = malloc(n * sizeof(double));
-    t->sm = malloc(n * sizeof(double));
-    t->eps = malloc(n * sizeof(double));
-    t->tri = malloc(t->ntri * sizeof *t->tri);
-    if (!t->x || !t->nrm || !t->rp || !t->rt || !t->sm || !t->eps || !t->tri) {
-        tube_free(t);
-        return wt_error_set(err, WT_ENOMEM, "", "out of memory");
-    }
-    double rmax = 0;
-    for (size_t k = 0; k < n; k++) rmax = fmax(rmax, num_or(json_array_get(rp, k), 0.0));
-    double floor_r = rmax > 0 ? 1e-3 * rmax : 1e-9;
-    for (size_t k = 0; k < n; k++) {
-        double ck[3], T[3], N[3];
-        if (!vec3_of(json_array_get(c, k), ck) || !vec3_of(json_array_get(tg, k), T) ||
-            !vec3_of(json_array_get(nm, k), N)) {
-            tube_free(t);
-            return wt_error_set(err, WT_EPARSE, "", "tract station %zu lacks its centreline point or frame", k);
-        }
-        double B[3] = {T[1] * N[2] - T[2] * N[1], T[2] * N[0] - T[0] * N[2], T[0] * N[1] - T[1] * N[0]};
-        t->rp[k] = num_or(json_array_get(rp, k), 0.0);
-        t->rt[k] = num_or(json_array_get(rt, k), 0.0);
-        t->sm[k] = num_or(json_array_get(sm, k), 0.0);
-        t->eps[k] = t->has_eps ? num_or(json_array_get(eps, k), 0.0) : 0.0;
-        double r = fmax(t->rp[k], floor_r);
-        for (size_t j = 0; j < m; j++) {
-            double ph = 2.0 * M_PI * (double)j / (double)m, cs = cos(ph), sn = sin(ph);
-            for (int d = 0; d < 3; d++) {
-                double dir = cs * N[d] + sn * B[d];
-                t->x[3 * (k * m + j) + d] = ck[d] + r * dir;
-                t->nrm[3 * (k * m + j) + d] = dir;
-            }
-        }
-        for (int d = 0; d < 3; d++) {
-            t->x[3 * (n * m + k) + d] = ck[d];
-            t->nrm[3 * (n * m + k) + d] = T[d];
-        }
-    }
-    size_t q = 0;
-    for (size_t k = 0; k + 1 < n; k++)
-        for (size_t j = 0; j < m; j++) {
-            unsigned a = (unsigned)(k * m + j), b = (unsigned)(k * m + (j + 1) % m);
-            unsigned c2 = (unsigned)((k + 1) * m + j), d2 = (unsigned)((k + 1) * m + (j + 1) % m);
-            t->tri[q][0] = a, t->tri[q][1] = b, t->tri[q][2] = c2, q++;
-            t->tri[q][0] = b, t->tri[q][1] = d2, t->tri[q][2] = c2, q++;
-        }
-    unsigned c0 = (unsigned)(n * m), c1 = (unsigned)(n * m + n - 1);
-    for (size_t j = 0; j < m; j++) {
-        unsigned a = (unsigned)j, b = (unsigned)((j + 1) % m);
-        t->tri[q][0] = c0, t->tri[q][1] = b, t->tri[q][2] = a, q++;
-        unsigned a2 = (unsigned)((n - 1) * m + j), b2 = (unsigned)((n - 1) * m + (j + 1) % m);
-        t->tri[q][0] = c1, t->tri[q][1] = a2, t->tri[q][2] = b2, q++;
-    }
-    return WT_OK;
-}
-
-static void vtk_scalars(sbuf *b, const tube *t, const char *name, const double *v)
-{
-    sb_printf(b, "SCALARS %s double 1\nLOOKUP_TABLE default\n", name);
-    for (size_t k = 0; k < t->n; k++)
-        for (size_t j = 0; j < t->m; j++) sb_printf(b, "%.10g\n", v[k]);
-    for (size_t k = 0; k < t->n; k++) sb_printf(b, "%.10g\n", v[k]);
-}
-
-static wt_status export_vtk(json_t *result, json_t *sec, sbuf *b, wt_error *err)
-{
-    tube t;
-    wt_status s = tube_build(result, sec, &t, err);
+    wt__tract_view tv;
+    wt_status s = wt__tract_view_read(result, &tv, err);
     if (s != WT_OK) return s;
-    size_t np = t.n * t.m + t.n;
-    sb_printf(b, "# vtk DataFile Version 3.0\nwoundtract tract: permanent cavity surface and centreline\nASCII\n"
-                 "DATASET POLYDATA\nPOINTS %zu double\n", np);
-    for (size_t i = 0; i < np; i++) sb_printf(b, "%.10g %.10g %.10g\n", t.x[3 * i], t.x[3 * i + 1], t.x[3 * i + 2]);
-    sb_printf(b, "POLYGONS %zu %zu\n", t.ntri, 4 * t.ntri);
-    for (size_t i = 0; i < t.ntri; i++) sb_printf(b, "3 %u %u %u\n", t.tri[i][0], t.tri[i][1], t.tri[i][2]);
-    sb_printf(b, "LINES 1 %zu\n%zu", t.n + 1, t.n);
-    for (size_t k = 0; k < t.n; k++) sb_printf(b, " %zu", t.n * t.m + k);
-    sb_printf(b, "\nPOINT_DATA %zu\n", np);
-    vtk_scalars(b, &t, "s_m", t.sm);
-    vtk_scalars(b, &t, "r_permanent_m", t.rp);
-    vtk_scalars(b, &t, "r_temporary_max_m", t.rt);
-    if (t.has_eps) vtk_scalars(b, &t, "max_principal_strain", t.eps);
-    sb_printf(b, "NORMALS normals double\n");
-    for (size_t i = 0; i < np; i++)
-        sb_printf(b, "%.10g %.10g %.10g\n", t.nrm[3 * i], t.nrm[3 * i + 1], t.nrm[3 * i + 2]);
-    tube_free(&t);
+    if (!strcmp(section, "strain")) {
+        wt__strain_view sv;
+        s = wt__strain_view_read(result, &tv, &sv, err);
+        if (s == WT_OK) *buf = wt__vtk_strain_text(&tv, &sv, len);
+        wt__strain_view_free(&sv);
+    } else {
+        *buf = f == WT_FMT_STL ? wt__stl_tract_text(&tv, len) : wt__vtk_tract_text(&tv, len);
+    }
+    wt__tract_view_free(&tv);
+    if (s == WT_OK && !*buf) s = wt_error_set(err, WT_ENOMEM, "", "out of memory");
+    return s;
+}
+
+/* The files of an archive format: the cavity (tract) or projectile (trajectory) time series. */
+static wt_status export_files(json_t *result, const char *section, wt__file_fn each, void *ctx, wt_error *err)
+{
+    wt_status s;
+    if (!strcmp(section, "tract")) {
+        wt__tract_view tv;
+        s = wt__tract_view_read(result, &tv, err);
+        if (s == WT_OK) s = wt__vtk_cavity_series(&tv, each, ctx, err);
+        wt__tract_view_free(&tv);
+    } else {
+        wt__motion_view mv;
+        s = wt__motion_view_read(result, &mv, err);
+        if (s == WT_OK) s = wt__vtk_projectile_series(&mv, each, ctx, err);
+        wt__motion_view_free(&mv);
+    }
+    return s;
+}
+
+int wt__report_has_series(json_t *result, const char *section)
+{
+    wt_error err;
+    wt_error_clear(&err);
+    int has = 0;
+    if (!strcmp(section, "tract")) {
+        wt__tract_view tv;
+        if (wt__tract_view_read(result, &tv, &err) == WT_OK) has = tv.ntau > 0 && tv.tp;
+        wt__tract_view_free(&tv);
+    } else if (!strcmp(section, "trajectory")) {
+        wt__motion_view mv;
+        has = wt__motion_view_read(result, &mv, &err) == WT_OK;
+        wt__motion_view_free(&mv);
+    }
+    return has;
+}
+
+/* Checks section and format against the result and the table of sections. */
+static wt_status offered(json_t *result, const char *section, wt_format f, wt_error *err)
+{
+    if (!json_object_get(result, section)) return wt_error_set(err, WT_ENOTFOUND, "", "the result has no '%s' section", section);
+    if (!wt_section_offers(wt_section_find(section), f))
+        return wt_error_set(err, WT_EUNSUPPORTED, "", "format '%s' is not defined for the '%s' section",
+                            (unsigned)f < WT_FMT_COUNT ? wt_format_names[f] : "?", section);
     return WT_OK;
 }
 
-static wt_status export_stl(json_t *result, json_t *sec, sbuf *b, wt_error *err)
+wt_status wt_report_files(json_t *result, const char *section, wt_format f,
+                          int (*each)(void *ctx, const char *name, const char *data, size_t len), void *ctx, wt_error *err)
 {
-    tube t;
-    wt_status s = tube_build(result, sec, &t, err);
-    if (s != WT_OK) return s;
-    sb_printf(b, "solid woundtract_tract\n");
-    for (size_t i = 0; i < t.ntri; i++) {
-        const double *p0 = t.x + 3 * t.tri[i][0], *p1 = t.x + 3 * t.tri[i][1], *p2 = t.x + 3 * t.tri[i][2];
-        double u[3], v[3], nn[3];
-        for (int d = 0; d < 3; d++) {
-            u[d] = p1[d] - p0[d];
-            v[d] = p2[d] - p0[d];
-        }
-        nn[0] = u[1] * v[2] - u[2] * v[1];
-        nn[1] = u[2] * v[0] - u[0] * v[2];
-        nn[2] = u[0] * v[1] - u[1] * v[0];
-        double L = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
-        for (int d = 0; d < 3; d++) nn[d] = L > 0 ? nn[d] / L : 0;
-        sb_printf(b, "  facet normal %.9g %.9g %.9g\n    outer loop\n", nn[0], nn[1], nn[2]);
-        for (int k = 0; k < 3; k++) {
-            const double *p = t.x + 3 * t.tri[i][k];
-            sb_printf(b, "      vertex %.10g %.10g %.10g\n", p[0], p[1], p[2]);
-        }
-        sb_printf(b, "    endloop\n  endfacet\n");
-    }
-    sb_printf(b, "endsolid woundtract_tract\n");
-    tube_free(&t);
-    return WT_OK;
+    wt_status s = offered(result, section, f, err);
+    if (s == WT_OK && f != WT_FMT_TAR)
+        s = wt_error_set(err, WT_EUNSUPPORTED, "", "format '%s' is one file, not an archive", wt_format_names[f]);
+    return s == WT_OK ? export_files(result, section, each, ctx, err) : s;
 }
 
 wt_status wt_report_export(json_t *result, const char *section, wt_format f, char **buf, size_t *len,
@@ -421,13 +329,11 @@ wt_status wt_report_export(json_t *result, const char *section, wt_format f, cha
 {
     *buf = NULL;
     *len = 0;
+    wt_status so = offered(result, section, f, err);
+    if (so != WT_OK) return so;
     json_t *sec = json_object_get(result, section);
-    if (!sec) return wt_error_set(err, WT_ENOTFOUND, "", "the result has no '%s' section", section);
     const wt_section *row = wt_section_find(section);
-    if (!wt_section_offers(row, f))
-        return wt_error_set(err, WT_EUNSUPPORTED, "", "format '%s' is not defined for the '%s' section",
-                            (unsigned)f < WT_FMT_COUNT ? wt_format_names[f] : "?", section);
-    int is_tract = row == wt_section_at(WT_SECTION_TRACT);
+    int is_tube = row == wt_section_at(WT_SECTION_TRACT) || row == wt_section_at(WT_SECTION_STRAIN);
     sbuf b = {0};
     wt_status s = WT_OK;
     switch (f) {
@@ -439,9 +345,23 @@ wt_status wt_report_export(json_t *result, const char *section, wt_format f, cha
         return WT_OK;
     }
     case WT_FMT_CSV: s = export_csv(sec, &b, err); break;
-    /* the tract's VTK is the tube surface with its centre line; other sections' their path */
-    case WT_FMT_VTK: s = is_tract ? export_vtk(result, sec, &b, err) : export_vtk_polyline(sec, section, &b, err); break;
-    case WT_FMT_STL: s = export_stl(result, sec, &b, err); break;
+    /* the tract's VTK is the tube surface with its centre line, the strain's the offset
+     * cylinders; other sections' their path */
+    case WT_FMT_VTK:
+        return is_tube ? export_tube(result, section, f, buf, len, err) : export_vtk_polyline(sec, section, buf, len, err);
+    case WT_FMT_STL: return export_tube(result, section, f, buf, len, err);
+    case WT_FMT_TAR: {
+        wt__tar t = {0};
+        s = export_files(result, section, wt__tar_add, &t, err);
+        if (s == WT_OK && wt__tar_finish(&t) != 0) s = wt_error_set(err, WT_ENOMEM, "", "out of memory");
+        if (s != WT_OK) {
+            free(t.p);
+            return s;
+        }
+        *buf = t.p;
+        *len = t.len;
+        return WT_OK;
+    }
     case WT_FMT_PULSE: return wt__export_pulse(sec, buf, len, err);
     case WT_FMT_BIOGEARS: return wt__export_biogears(sec, buf, len, err);
     default: s = wt_error_set(err, WT_EUNSUPPORTED, "", "unknown format %d", (int)f); break;

@@ -26,4 +26,13 @@ json_t *wt__json_mat3(const double m[3][3]);
 /* A real, or null when not finite. */
 json_t *wt__json_number(double x);
 
+/* Nonzero when result's section has the data of its time series (WT_FMT_TAR), without
+ * writing it: what the job's links list. */
+int wt__report_has_series(json_t *result, const char *section);
+
+struct wt_body;
+/* The body section's "surface": {"vertices_m": [[x, y, z], ...] (body frame), "triangles":
+ * [[i, j, k], ...]} (outward), or null (solver/output/body_surface.c). */
+json_t *wt__body_surface_json(const struct wt_body *b);
+
 #endif

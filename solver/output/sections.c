@@ -52,6 +52,7 @@ static const wt_section_key body_keys[] = {
     {"center_of_mass_m", "m", "body frame"},
     {"inertia_kgm2", "kg m2", "about the centre of mass, body axes"},
     {"presented_diameter_m", "m", "diameter of the circle of the projected area (Table 1's D)"},
+    {"surface", NULL, "triangulation in the body frame: vertices_m, triangles (null for the zero-thickness disc)"},
 };
 
 static const wt_section_key trajectory_keys[] = {
@@ -184,9 +185,9 @@ static const wt_section_key solver_keys[] = {
 #define SECTION_LIST(X)                                                                                    \
     X("penetration", "trajectory", 1, TABLE_FORMATS, penetration_keys)                                     \
     X("body", "projectile", 1, TABLE_FORMATS, body_keys)                                                   \
-    X("trajectory", "trajectory", 1, TABLE_FORMATS | F(VTK), trajectory_keys)                              \
-    X("tract", "tract (cavity, lattice)", 1, TABLE_FORMATS | F(VTK) | F(STL), tract_keys)                  \
-    X("strain", "tract (strain)", 1, TABLE_FORMATS, strain_keys)                                           \
+    X("trajectory", "trajectory", 1, TABLE_FORMATS | F(VTK) | F(TAR), trajectory_keys)                     \
+    X("tract", "tract (cavity, lattice)", 1, TABLE_FORMATS | F(VTK) | F(STL) | F(TAR), tract_keys)         \
+    X("strain", "tract (strain)", 1, TABLE_FORMATS | F(VTK), strain_keys)                                  \
     X("bleeding", "tract (heart)", 1, TABLE_FORMATS | F(PULSE) | F(BIOGEARS), bleeding_keys)               \
     X("waves", "waves", 1, TABLE_FORMATS, waves_keys)                                                      \
     X("retardation", "trajectory (retardation law)", 0, TABLE_FORMATS, retardation_keys)                   \
