@@ -8,12 +8,13 @@
  *                   r_damage_m, r_initial_m, material (index into the field-data string array
  *                   material_names) and, with a strain section, the wall strains
  *                   wall_radial, wall_circumferential (hoop), wall_axial, wall_max_principal and
- *                   wall_max_principal_over_time.
+ *                   wall_max_principal_over_time, with strain_valid (0 where the result has
+ *                   null: ASCII VTK has no NaN, such values are written 0).
  *   strain.vtk      one open cylinder per strain offset, at the deformed radius of the material
  *                   that lies offset_m beyond the wall in the reference configuration:
  *                   r = (r_reference + offset) (1 + circumferential); point data max_principal
  *                   (active), max_principal_over_time, radial, circumferential, axial, offset_m,
- *                   s_m.
+ *                   s_m, strain_valid (as above).
  *   tract.tar       the temporary cavity r(s, t) over time: cavity.pvd and cavity_NNNN.vtp.
  *   trajectory.tar  the projectile's surface moved along its trajectory: projectile.pvd and
  *                   projectile_NNNN.vtp (needs the body section's surface).

@@ -10,8 +10,8 @@
  * tau_s[0] from t = 0 to the last station's t_pass plus the last tau, at most
  * WT__CAVITY_MAX_FRAMES (60; the step is widened to stay within it); point data r_m (the true
  * radius, 0 ahead of the projectile), s_m, open (1 once passed) and material.
- * Projectile frames: one a trajectory sample (every k-th when there are more than
- * WT__SERIES_MAX_FRAMES), the body surface x_body placed at position + R (x_body - com) with
+ * Projectile frames: one a trajectory sample (WT__SERIES_MAX_FRAMES = 100 spread evenly, the
+ * first and last among them, when there are more), the body surface x_body placed at position + R (x_body - com) with
  * R = [axis_x axis_y axis_x x axis_y] (the identity when the trajectory has no axes), the
  * sample's speed_mps and depth_m as field data.
  */
@@ -46,6 +46,12 @@ static void tract_arrays(wt__vtk_poly *p, const wt__tract_view *v)
     static const char *const names[5] = {"wall_radial", "wall_circumferential", "wall_axial", "wall_max_principal",
                                          "wall_max_principal_over_time"};
     for (int k = 0; k < 5; k++) wt__vtk_station_array(p, names[k], v->eps[k], 1, 0);
+    /* ASCII VTK has no NaN: a station without a strain (null in the result) reads 0 there and
+     * strain_valid 0, which ParaView's Threshold filter takes out */
+    double *valid = v->eps[3] ? malloc(v->n * sizeof *valid) : NULL;
+    for (size_t k = 0; valid && k < v->n; k++) valid[k] = isfinite(v->eps[3][k]);
+    wt__vtk_station_array(p, "strain_valid", valid, 1, 1);
+    free(valid);
     p->names = v->names;
     p->n_names = v->n_names;
 }
@@ -112,10 +118,10 @@ char *wt__vtk_strain_text(const wt__tract_view *tv, const wt__strain_view *sv, s
     wt__vtk_poly p = {0};
     wt__vtk_path path = {n, tv->c, tv->T, tv->N};
     /* one open cylinder per offset; station index k_off * n + k into the concatenated fields */
-    double *cat[7];
-    for (int f = 0; f < 7; f++) cat[f] = malloc(n * no * sizeof(double));
+    double *cat[8];
+    for (int f = 0; f < 8; f++) cat[f] = malloc(n * no * sizeof(double));
     int ok = 1;
-    for (int f = 0; f < 7; f++) ok = ok && cat[f];
+    for (int f = 0; f < 8; f++) ok = ok && cat[f];
     for (size_t k = 0; ok && k < no; k++) {
         double rmax = largest(sv->field[k][5], n);
         wt__vtk_tube(&p, &path, sv->field[k][5], rmax > 0 ? 1e-3 * rmax : 1e-9, 0, k * n);
@@ -123,6 +129,7 @@ char *wt__vtk_strain_text(const wt__tract_view *tv, const wt__strain_view *sv, s
             for (int f = 0; f < 5; f++) cat[f][k * n + s] = sv->field[k][f] ? sv->field[k][f][s] : NAN;
             cat[5][k * n + s] = sv->offset[k];
             cat[6][k * n + s] = tv->s[s];
+            cat[7][k * n + s] = isfinite(cat[3][k * n + s]);
         }
     }
     char *t = NULL;
@@ -134,9 +141,10 @@ char *wt__vtk_strain_text(const wt__tract_view *tv, const wt__strain_view *sv, s
         wt__vtk_station_array(&p, "axial", cat[2], 1, 0);
         wt__vtk_station_array(&p, "offset_m", cat[5], 1, 0);
         wt__vtk_station_array(&p, "s_m", cat[6], 1, 0);
+        wt__vtk_station_array(&p, "strain_valid", cat[7], 1, 1);
         t = wt__vtk_legacy(&p, "woundtract strain: cylinders at the strain offsets, deformed (m)", len);
     }
-    for (int f = 0; f < 7; f++) free(cat[f]);
+    for (int f = 0; f < 8; f++) free(cat[f]);
     wt__vtk_poly_free(&p);
     return t;
 }
@@ -208,14 +216,14 @@ wt_status wt__vtk_cavity_series(const wt__tract_view *v, wt__file_fn each, void 
 
 typedef struct motion_ctx {
     const wt__motion_view *v;
-    size_t stride;
+    const size_t *sample;
 } motion_ctx;
 
 static int motion_frame(void *ctx, size_t i, wt__vtk_poly *p)
 {
     const motion_ctx *c = ctx;
     const wt__motion_view *v = c->v;
-    size_t k = i * c->stride;
+    size_t k = c->sample[i];
     const double *pos = v->pos + 3 * k;
     double ax[3] = {1, 0, 0}, ay[3] = {0, 1, 0};
     if (v->ax && v->ay) memcpy(ax, v->ax + 3 * k, sizeof ax), memcpy(ay, v->ay + 3 * k, sizeof ay);
@@ -239,12 +247,21 @@ static int motion_frame(void *ctx, size_t i, wt__vtk_poly *p)
 
 wt_status wt__vtk_projectile_series(const wt__motion_view *v, wt__file_fn each, void *ctx, wt_error *err)
 {
-    size_t stride = (v->ns + WT__SERIES_MAX_FRAMES - 1) / WT__SERIES_MAX_FRAMES, n = (v->ns + stride - 1) / stride;
+    /* every sample, or WT__SERIES_MAX_FRAMES of them spread evenly, the first and last included */
+    size_t n = v->ns < WT__SERIES_MAX_FRAMES ? v->ns : WT__SERIES_MAX_FRAMES;
     double *t = malloc(n * sizeof *t);
-    if (!t) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
-    for (size_t i = 0; i < n; i++) t[i] = v->t[i * stride];
-    motion_ctx c = {v, stride};
+    size_t *sample = malloc(n * sizeof *sample);
+    if (!t || !sample) {
+        free(t), free(sample);
+        return wt_error_set(err, WT_ENOMEM, "", "out of memory");
+    }
+    for (size_t i = 0; i < n; i++) {
+        sample[i] = n > 1 ? (size_t)llround((double)i * (double)(v->ns - 1) / (double)(n - 1)) : 0;
+        t[i] = v->t[sample[i]];
+    }
+    motion_ctx c = {v, sample};
     wt_status s = wt__vtk_series("projectile", n, t, motion_frame, &c, each, ctx, err);
     free(t);
+    free(sample);
     return s;
 }

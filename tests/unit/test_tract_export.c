@@ -54,7 +54,9 @@ typedef struct vtk {
     double *x, *nrm;
     unsigned *tri;
     size_t *line;
-    int scalars_ok, n_scalars;
+    int scalars_ok, n_scalars, has_normals;
+    size_t n_names;
+    char names[16][64];
 } vtk;
 
 static int vtk_parse(const char *buf, vtk *v, char *why, size_t wl)
@@ -84,6 +86,12 @@ static int vtk_parse(const char *buf, vtk *v, char *why, size_t wl)
     NEXTLINE();
     if (strcmp(line, "DATASET POLYDATA") != 0) return snprintf(why, wl, "not POLYDATA"), 0;
     NEXTLINE();
+    if (strcmp(line, "FIELD FieldData 1") == 0) { /* the material names, one a line */
+        NEXTLINE();
+        if (sscanf(line, "material_names 1 %zu string", &v->n_names) != 1) return snprintf(why, wl, "names '%.60s'", line), 0;
+        for (size_t i = 0; i < v->n_names; i++) NEXTLINE();
+        NEXTLINE();
+    }
     if (sscanf(line, "POINTS %zu double", &v->np) != 1) return snprintf(why, wl, "POINTS line '%.60s'", line), 0;
     v->x = malloc(3 * v->np * sizeof *v->x);
     v->nrm = malloc(3 * v->np * sizeof *v->nrm);
@@ -122,19 +130,14 @@ static int vtk_parse(const char *buf, vtk *v, char *why, size_t wl)
     size_t npd;
     if (sscanf(line, "POINT_DATA %zu", &npd) != 1 || npd != v->np) return snprintf(why, wl, "POINT_DATA '%.60s'", line), 0;
     v->scalars_ok = 1;
-    for (;;) {
+    while (*p) {
         NEXTLINE();
-        char name[64];
-        if (sscanf(line, "SCALARS %63s double 1", name) == 1) {
+        char name[64], type[16];
+        size_t nc = 1, nt = 0, nf = 0;
+        if (sscanf(line, "SCALARS %63s %15s 1", name, type) == 2) {
             NEXTLINE();
             if (strcmp(line, "LOOKUP_TABLE default") != 0) return snprintf(why, wl, "lookup table"), 0;
-            for (size_t i = 0; i < v->np; i++) {
-                double d;
-                if (sscanf(p, "%lf%n", &d, &n) != 1 || !isfinite(d)) v->scalars_ok = 0;
-                p += n;
-                while (*p == ' ' || *p == '\n') p++;
-            }
-            v->n_scalars++;
+            nt = v->np;
         } else if (strcmp(line, "NORMALS normals double") == 0) {
             for (size_t i = 0; i < v->np; i++) {
                 if (sscanf(p, "%lf %lf %lf%n", &v->nrm[3 * i], &v->nrm[3 * i + 1], &v->nrm[3 * i + 2], &n) != 3)
@@ -142,10 +145,23 @@ static int vtk_parse(const char *buf, vtk *v, char *why, size_t wl)
                 p += n;
                 while (*p == ' ' || *p == '\n') p++;
             }
-            break;
+            v->has_normals = 1;
+            continue;
+        } else if (sscanf(line, "FIELD FieldData %zu", &nf) == 1) {
+            continue;
+        } else if (sscanf(line, "%63s %zu %zu %15s", name, &nc, &nt, type) == 4 && nt == v->np) {
         } else {
             return snprintf(why, wl, "unexpected '%.60s'", line), 0;
         }
+        if (strcmp(type, "double") && strcmp(type, "int")) return snprintf(why, wl, "type '%s'", type), 0;
+        for (size_t i = 0; i < nt * nc; i++) {
+            double d;
+            if (sscanf(p, "%lf%n", &d, &n) != 1 || !isfinite(d)) v->scalars_ok = 0;
+            p += n;
+            while (*p == ' ' || *p == '\n') p++;
+        }
+        if (v->n_scalars < 16) snprintf(v->names[v->n_scalars], sizeof v->names[0], "%s", name);
+        v->n_scalars++;
     }
     while (*p == ' ' || *p == '\n') p++;
     if (*p) return snprintf(why, wl, "trailing data"), 0;
@@ -221,7 +237,15 @@ static void check_gel(void)
         size_t m = 24;
         CHECK(v.np == n * m + n && v.ntri == 2 * m * (n - 1) + 2 * m, "VTK: %zu points, %zu triangles", v.np, v.ntri);
         CHECK(v.nline == n, "VTK: the centreline is one line of %zu points", v.nline);
-        CHECK(v.scalars_ok && v.n_scalars == 4, "VTK: 4 finite point-data arrays (s, radii, strain)");
+        CHECK(v.scalars_ok && v.n_scalars == 12,
+              "VTK: 12 finite point-data arrays (%d: s, 4 radii, material, 5 wall strains and their validity)", v.n_scalars);
+        static const char *const want[12] = {"r_permanent_m", "s_m", "r_temporary_max_m", "r_damage_m", "r_initial_m", "material",
+                                             "wall_radial", "wall_circumferential", "wall_axial", "wall_max_principal",
+                                             "wall_max_principal_over_time", "strain_valid"};
+        int named = v.n_scalars == 12;
+        for (int k = 0; named && k < 12; k++) named = !strcmp(v.names[k], want[k]);
+        CHECK(named && v.has_normals && v.n_names == 1, "VTK: r_permanent_m the active scalars, then the others by name; "
+                                                        "normals; one material name");
         double wn = 0;
         for (size_t i = 0; i < v.np; i++)
             wn = fmax(wn, fabs(sqrt(v.nrm[3 * i] * v.nrm[3 * i] + v.nrm[3 * i + 1] * v.nrm[3 * i + 1] +

@@ -658,8 +658,8 @@ static void test_run(void)
     size_t len = 0;
     s = wt_report_export(res, "trajectory", WT_FMT_VTK, &buf, &len, &err);
     CHECK(s == WT_OK && strstr(buf, "DATASET POLYDATA\nPOINTS 50 double\n") && strstr(buf, "LINES 1 51\n50 0 1 2") &&
-              strstr(buf, "POINT_DATA 50\n") && strstr(buf, "SCALARS speed_mps double 1") &&
-              strstr(buf, "VECTORS axis_x double"),
+              strstr(buf, "POINT_DATA 50\n") && strstr(buf, "SCALARS t_s double 1") &&
+              strstr(buf, "\nspeed_mps 1 50 double\n") && strstr(buf, "\naxis_x 3 50 double\n"),
           "trajectory as legacy VTK: the centre line as one polyline with point data");
     free(buf);
     s = wt_report_export(res, "trajectory", WT_FMT_CSV, &buf, &len, &err);
