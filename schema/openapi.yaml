@@ -175,11 +175,18 @@ paths:
         description: |
           A section of the result - penetration, body, trajectory, tract, strain, bleeding,
           waves - optionally with a format extension: .json (the default; the same object as
-          that key of the result), .csv, .vtk, .stl, .pulse, .biogears, as the solver's
+          that key of the result), .csv, .vtk, .stl, .pulse, .biogears, .tar, as the solver's
           exporter defines them for the section (json and csv: every section; vtk: trajectory,
-          tract; stl: tract; pulse and biogears: bleeding). Exports are made from the stored
+          tract, strain; stl: tract; pulse and biogears: bleeding; tar: tract, trajectory).
+          VTK for ParaView: tract.vtk is the permanent tract tube (point data r_permanent_m,
+          r_temporary_max_m, r_damage_m, r_initial_m, material, the wall strains), strain.vtk
+          the cylinders at the strain offsets coloured by max_principal; tract.tar (the
+          temporary cavity over time: cavity.pvd and cavity_NNNN.vtp) and trajectory.tar (the
+          projectile's surface along its path: projectile.pvd and projectile_NNNN.vtp; needs
+          the body section) are time series, a POSIX tar archive of a .pvd collection and its
+          XML PolyData frames, times in s from first contact. Exports are made from the stored
           result. tests/service/test_outputs.sh fetches every section x format of this pattern.
-        schema: {type: string, pattern: "^(penetration|body|trajectory|tract|strain|bleeding|waves)(\\.(json|csv|vtk|stl|pulse|biogears))?$"}
+        schema: {type: string, pattern: "^(penetration|body|trajectory|tract|strain|bleeding|waves)(\\.(json|csv|vtk|stl|pulse|biogears|tar))?$"}
     get:
       summary: One output of a succeeded job.
       responses:
@@ -189,6 +196,7 @@ paths:
             application/json: {schema: {type: object}}
             text/csv: {schema: {type: string}}
             application/octet-stream: {schema: {type: string, format: binary}}
+            application/x-tar: {schema: {type: string, format: binary}}
         "404":
           description: |
             error.code says which: not-found (no such job, or a name outside the pattern),

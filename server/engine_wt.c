@@ -66,7 +66,7 @@ static wt_status e_export(const char *result_json, size_t len, const char *secti
 {
     int f = wt_format_from_name(format);
     if (f < 0 || f == WT_FMT_JSON)
-        return wt_error_set(err, WT_EUNSUPPORTED, "", "unknown format '%s' (csv, vtk, stl, pulse, biogears)", format);
+        return wt_error_set(err, WT_EUNSUPPORTED, "", "unknown format '%s' (csv, vtk, stl, pulse, biogears, tar)", format);
     json_t *doc = json_loadb(result_json, len, 0, NULL);
     if (!doc) return wt_error_set(err, WT_EPARSE, "", "stored result is not JSON");
     wt_status st = wt_report_export(doc, section, (wt_format)f, buf, blen, err);

@@ -16,8 +16,9 @@ case " $formats " in *" biogears "*) ok "biogears is among the advertised format
 defined() { # SECTION FORMAT
     case $2 in
     json|csv) return 0 ;;
-    vtk) case $1 in trajectory|tract) return 0 ;; esac ;;
+    vtk) case $1 in trajectory|tract|strain) return 0 ;; esac ;;
     stl) [ "$1" = tract ] && return 0 ;;
+    tar) case $1 in trajectory|tract) return 0 ;; esac ;;
     pulse|biogears) [ "$1" = bleeding ] && return 0 ;;
     esac
     return 1
@@ -25,7 +26,7 @@ defined() { # SECTION FORMAT
 media_of() {
     case $1 in
     json|pulse) echo application/json ;; csv) echo text/csv ;; vtk) echo application/octet-stream ;;
-    stl) echo model/stl ;; biogears) echo application/xml ;;
+    stl) echo model/stl ;; biogears) echo application/xml ;; tar) echo application/x-tar ;;
     esac
 }
 # The body is in its format: a first line each format starts with.
@@ -36,13 +37,14 @@ looks_like() { # FORMAT FILE
     vtk) head -1 "$2" | grep -q '^# vtk DataFile Version' ;;
     stl) head -1 "$2" | grep -q '^solid ' ;;
     biogears) sed -n 2p "$2" | grep -q '^<\|^<!--' ;;
+    tar) tar -tf "$2" | grep -q '\.pvd$' ;;
     esac
 }
 
 start_wtd "$T/wt.db" --workers 2 || { not_ok "wtd starts"; done_testing; exit 1; }
 cases="lv-bleeding=clients/examples/lv-bleeding.json sphere-gelatin20=clients/examples/sphere-gelatin20.json
 no-penetration=tests/cli/cases/no-penetration.json waves-plane-strain=clients/examples/waves-plane-strain.json
-gelatin10-tract=clients/examples/sphere-gelatin10-tract.json"
+gelatin10-tract=clients/examples/sphere-gelatin10-tract.json tract-animation=tests/cli/cases/tract-animation.json"
 ids=
 for nc in $cases; do
     name=${nc%%=*} file=${nc#*=}
@@ -71,6 +73,9 @@ for ni in $ids; do
             if [ "$has" != true ]; then want=no-such-output
             elif ! defined "$sec" "$f"; then want=format-unsupported
             elif [ "$empty" = true ] && [ "$f" != json ] && [ "$f" != pulse ] && [ "$f" != biogears ]; then want=no-data
+            # the projectile's surface over time needs the body section's surface
+            elif [ "$sec.$f" = trajectory.tar ] && ! jq -e '.body.surface | type == "object"' "$T/$name.result" > /dev/null; then
+                want=no-data
             else want=200
             fi
             if [ "$want" = 200 ]; then
@@ -89,7 +94,7 @@ for ni in $ids; do
         done
     done
 done
-ok "$n_req section x format requests over 5 cases: $n_200 answered 200 in their format, $n_404 a documented 404"
+ok "$n_req section x format requests over 6 cases: $n_200 answered 200 in their format, $n_404 a documented 404"
 is "$((n_200 + n_404))" "$n_req" "every advertised section x format answers 200 or a documented 404"
 
 # the job's links: every section and format it has, no other
@@ -122,6 +127,17 @@ check "bleeding.biogears over HTTP is the CLI's export" cmp -s "$T/http.biogears
 curl -s "$URL/v1/jobs/$id/bleeding.pulse" | jq -S . > "$T/http.pulse"
 "$WT_BIN/wt" run --section bleeding --format pulse clients/examples/lv-bleeding.json | jq -S . > "$T/cli.pulse"
 check "bleeding.pulse over HTTP is the CLI's export" cmp -s "$T/http.pulse" "$T/cli.pulse"
+# the VTK exports over HTTP are the CLI's, numbers and all
+id=$(echo "$ids" | tr ' ' '\n' | sed -n 's/^tract-animation=//p')
+for o in tract.vtk strain.vtk tract.tar trajectory.tar; do
+    curl -s "$URL/v1/jobs/$id/$o" > "$T/http.$o"
+    "$WT_BIN/wt" run --section "${o%.*}" --format "${o#*.}" tests/cli/cases/tract-animation.json > "$T/cli.$o"
+    check "$o over HTTP is the CLI's export" cmp -s "$T/http.$o" "$T/cli.$o"
+done
+# the numbers as printed (not as jq reprints them): the same text from both
+curl -s "$URL/v1/jobs/$id/tract.json" | grep -oE -- '-?[0-9][0-9.e+-]*' > "$T/http.s"
+"$WT_BIN/wt" run --section tract tests/cli/cases/tract-animation.json | grep -oE -- '-?[0-9][0-9.e+-]*' > "$T/cli.s"
+check "tract.json: the server prints every number as bin/wt does ($(wc -l < "$T/cli.s") numbers)" cmp -s "$T/http.s" "$T/cli.s"
 # names outside the pattern
 code=$(http GET "/v1/jobs/$id/tract.xyz")
 is "$code $(jq -r .error.code "$T/body")" "404 format-unsupported" "an unknown format: 404 format-unsupported"
