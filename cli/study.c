@@ -235,8 +235,8 @@ int cmd_study(int argc, char **argv)
         if (r.table) wt_study_csv_header(s, r.table);
         run_pool(&r, workers);
         json_t *a = wt_study_analyze(t);
-        /* 17 digits: the numbers of GET /v1/studies/ID/analysis for the same study */
-        int bad = json_dumpf(a, stdout, JSON_INDENT(2) | JSON_REAL_PRECISION(17)) != 0 || putchar('\n') == EOF;
+        /* the numbers of GET /v1/studies/ID/analysis for the same study (include/wt/jsontext.h) */
+        int bad = print_json(a) != 0;
         rc = bad || r.failed ? 1 : 0;
         json_decref(a);
         pthread_cond_destroy(&r.cond);

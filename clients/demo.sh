@@ -28,7 +28,8 @@ curl -s "$WT_URL/v1/jobs/$id/summary" | sed 's/^/     /'
 echo "5. The files it can serve for this job (GET /v1/jobs/$id lists them as links):"
 curl -s "$WT_URL/v1/jobs/$id" | jq -r '.links[] | select(.rel == "alternate") | .href' |
     sed 's|.*/||' | paste -sd' ' | fold -s -w 88 | sed 's/^/     /'
-echo "   e.g. bleeding.pulse is a Pulse scenario, tract.vtk opens in ParaView, tract.csv in a spreadsheet."
+echo "   e.g. bleeding.pulse is a Pulse scenario, tract.vtk and strain.vtk open in ParaView, tract.tar
+     unpacks to cavity.pvd, the temporary cavity over time that ParaView plays, tract.csv opens in a spreadsheet."
 echo "6. What produced it (GET /v1/jobs/$id/provenance): $(sh clients/wtc provenance "$id" | jq -r '"woundtract \(.solver.version), commit \(.solver.git_commit), \(.wall_s) s of solving"')"
 kill -TERM "$pid"
 wait "$pid" || true

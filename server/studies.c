@@ -17,6 +17,7 @@
 #include <time.h>
 
 #include "studies_impl.h"
+#include "jsonout.h"
 #include "util.h"
 
 #define MAX_INPUTS 256
@@ -235,7 +236,7 @@ char *wtd_studies_finish_hook(void *user, int64_t job_id, char *result)
     json_decref(doc);
     json_t *out = json_pack("{s:I,s:I,s:o}", "study", (json_int_t)r.a->id, "member", (json_int_t)r.member, "responses",
                             wt_study_values_json(r.a->s, y));
-    char *text = out ? json_dumps(out, JSON_COMPACT | JSON_REAL_PRECISION(17)) : NULL;
+    char *text = out ? wtd_json_dump(out, 0, WTD_REAL_SHORTEST) : NULL;
     json_decref(out);
     if (!text) return result;
     free(result);

@@ -18,6 +18,7 @@
 
 #include "routes.h"
 #include "studies_impl.h"
+#include "jsonout.h"
 #include "util.h"
 
 enum { SUB_NONE, SUB_COLLECTION, SUB_ONE, SUB_TABLE, SUB_ANALYSIS };
@@ -37,7 +38,7 @@ static int parse_path(const char *path, int64_t *id)
 
 static void resp_json(wtd_resp *resp, int status, json_t *doc)
 {
-    char *t = doc ? json_dumps(doc, JSON_COMPACT | JSON_REAL_PRECISION(17)) : NULL;
+    char *t = doc ? wtd_json_dump(doc, 0, WTD_REAL_SHORTEST) : NULL;
     json_decref(doc);
     if (!t) {
         wtd_resp_error(resp, 503, "out-of-memory", NULL, "out of memory writing the answer");

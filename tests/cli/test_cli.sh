@@ -104,4 +104,16 @@ $wt run --summary --units imperial "$tmp/case.json" > "$tmp/sum"
 check "wt run --summary --units imperial: depth 6.66 in, impact 1170 ft/s" "grep -Eq '^  depth +6.66[0-9]? in$' $tmp/sum"
 $wt run --summary --units metric "$tmp/case.json" > /dev/null 2>&1
 check "wt run --summary --units metric: usage, exit 64" "[ $? -eq 64 ]"
+# one error code for one condition: a case over the size cap is payload-too-large, as the server's 413 says
+head -c 1100000 /dev/zero | tr '\0' ' ' | $wt run - > /dev/null 2> "$tmp/err"
+check "a case over 1 MiB: exit 2, code payload-too-large (the server's 413 code)" \
+    "[ $? -eq 2 ] && jq -e '.error.code == \"payload-too-large\"' $tmp/err > /dev/null"
+# numbers: the shortest text that reads back, the same in the JSON and the CSV
+$wt run "$tmp/case.json" | jq -r '.penetration.depth_m' > "$tmp/d_jq"
+$wt run "$tmp/case.json" | sed -n 's/^ *"depth_m": \([-0-9.e]*\),*$/\1/p' | head -1 > "$tmp/d_json"
+$wt run --section penetration --format csv "$tmp/case.json" | sed -n 's/^# depth_m = //p' > "$tmp/d_csv"
+check "penetration.depth_m is printed alike in the JSON and the CSV ($(cat "$tmp/d_json"))" \
+    "[ -s $tmp/d_json ] && cmp -s $tmp/d_json $tmp/d_csv"
+check "  ... in the shortest form that reads back (at most 17 significant digits, and no trailing 0 digits)" \
+    "python3 -c 'import sys; t=open(sys.argv[1]).read().strip(); x=float(t); assert all(float(\"%.*g\" % (p, x)) != x for p in range(1, len(t.replace(\"0.\", \"\").replace(\".\", \"\").lstrip(\"0\").split(\"e\")[0]))), t' $tmp/d_json"
 echo "# $n checks"
