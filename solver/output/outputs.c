@@ -1,10 +1,9 @@
 /* outputs.c - which sections and formats a result document has (wt_report_outputs in
  * include/wt/result.h): what the job's links list. The sections and formats come from the
- * table of sections; each export is tried on the document, so an empty section (no tract
- * without penetration) lists only what answers with data.
+ * table of sections; each export is tried on the document (the tube and time-series formats
+ * only read their views, wt__report_has_data), so an empty section (no tract without
+ * penetration) lists only what answers with data.
  */
-#include <stdlib.h>
-
 #include <wt/result.h>
 
 #include "report.h"
@@ -15,17 +14,8 @@ void wt_report_outputs(json_t *result, void (*each)(void *ctx, const char *secti
         const wt_section *sec = wt_section_at(i);
         if (!sec->output || !json_object_get(result, sec->name)) continue;
         for (int f = 0; f < WT_FMT_COUNT; f++) {
-            char *buf = NULL;
-            size_t len;
-            wt_error err;
-            wt_error_clear(&err);
-            /* a time series is megabytes: asked whether it has its data, not written */
-            if (f == WT_FMT_JSON ||
-                (wt_section_offers(sec, (wt_format)f) &&
-                 (f == WT_FMT_TAR ? wt__report_has_series(result, sec->name)
-                                  : wt_report_export(result, sec->name, (wt_format)f, &buf, &len, &err) == WT_OK)))
+            if (f == WT_FMT_JSON || (wt_section_offers(sec, (wt_format)f) && wt__report_has_data(result, sec->name, (wt_format)f)))
                 each(ctx, sec->name, (wt_format)f);
-            free(buf);
         }
     }
 }

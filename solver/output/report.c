@@ -288,12 +288,24 @@ static wt_status export_files(json_t *result, const char *section, wt__file_fn e
     return s;
 }
 
-int wt__report_has_series(json_t *result, const char *section)
+int wt__report_has_data(json_t *result, const char *section, wt_format f)
 {
     wt_error err;
     wt_error_clear(&err);
     int has = 0;
-    if (!strcmp(section, "tract")) {
+    if ((f == WT_FMT_VTK || f == WT_FMT_STL) && (!strcmp(section, "tract") || !strcmp(section, "strain"))) {
+        wt__tract_view tv;
+        wt__strain_view sv = {0};
+        has = wt__tract_view_read(result, &tv, &err) == WT_OK;
+        if (has && !strcmp(section, "strain")) has = wt__strain_view_read(result, &tv, &sv, &err) == WT_OK;
+        wt__strain_view_free(&sv);
+        wt__tract_view_free(&tv);
+    } else if (f != WT_FMT_TAR) {
+        char *buf = NULL;
+        size_t len;
+        has = wt_report_export(result, section, f, &buf, &len, &err) == WT_OK;
+        free(buf);
+    } else if (!strcmp(section, "tract")) {
         wt__tract_view tv;
         if (wt__tract_view_read(result, &tv, &err) == WT_OK) has = tv.ntau > 0 && tv.tp;
         wt__tract_view_free(&tv);

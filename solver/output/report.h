@@ -26,9 +26,10 @@ json_t *wt__json_mat3(const double m[3][3]);
 /* A real, or null when not finite. */
 json_t *wt__json_number(double x);
 
-/* Nonzero when result's section has the data of its time series (WT_FMT_TAR), without
- * writing it: what the job's links list. */
-int wt__report_has_series(json_t *result, const char *section);
+/* Nonzero when wt_report_export of result's section in format f (offered by the section)
+ * would answer with data; the tube and series formats are checked on their views without
+ * being written (a time series is megabytes): what the job's links list. */
+int wt__report_has_data(json_t *result, const char *section, wt_format f);
 
 struct wt_body;
 /* The body section's "surface": {"vertices_m": [[x, y, z], ...] (body frame), "triangles":
