@@ -11,7 +11,8 @@ kind=$1 lib=$2
 
 symbols=$(mktemp) api=$(mktemp)
 trap 'rm -f "$symbols" "$api"' EXIT
-nm -g --defined-only "$lib" | awk 'NF == 3 { print $3 }' | sort -u > "$symbols"
+# AddressSanitizer adds an __odr_asan.NAME indicator for each global NAME: NAME is what is checked
+nm -g --defined-only "$lib" | awk 'NF == 3 { print $3 }' | sed 's/^__odr_asan\.//' | sort -u > "$symbols"
 
 case $kind in
 wt)
