@@ -197,8 +197,9 @@ wt_status wt__vtk_cavity_series(const wt__tract_view *v, wt__file_fn each, void 
         return wt_error_set(err, WT_ENODATA, "", "the tract has no temporary cavity r(s, t) to animate");
     double step = v->ntau > 1 ? v->tau[1] - v->tau[0] : 0, end = largest(v->tp, v->n) + v->tau[v->ntau - 1];
     if (!(step > 0)) step = end > 0 ? end / 50 : 1e-3;
-    size_t n = (size_t)ceil(end / step - 1e-9) + 1;
-    if (n > WT__CAVITY_MAX_FRAMES) {
+    double nf = ceil(end / step - 1e-9) + 1;
+    size_t n = nf < WT__CAVITY_MAX_FRAMES ? (size_t)fmax(nf, 2.0) : WT__CAVITY_MAX_FRAMES;
+    if (nf > WT__CAVITY_MAX_FRAMES) {
         n = WT__CAVITY_MAX_FRAMES;
         step = end / (double)(n - 1);
     }
