@@ -40,7 +40,7 @@ enum {
     W_KEY_GET, W_KEY_PUT, W_HASH_GET, W_JOB_PUT, W_CASE_PUT, W_HASH_PUT, W_HASH_DEL, W_START, W_CLAIM,
     W_PROGRESS,
     W_FINISH, W_RESULT_PUT, W_PROV_PUT, W_STATUS_GET, W_DISMISS, W_REQUEUE, W_ARTIFACT_PUT, W_PROBE,
-    W_SERVER_START, W_JOB_STUDY, W_STUDY_FP, W_STUDY_PUT, W_STUDY_DISMISS, W_BEGIN, W_COMMIT, W_ROLLBACK, W_COUNT
+    W_SERVER_START, W_JOB_STUDY, W_STUDY_FP, W_STUDY_PUT, W_STUDY_DISMISS, W_STUDY_KEY_GET, W_STUDY_KEY_PUT, W_BEGIN, W_COMMIT, W_ROLLBACK, W_COUNT
 };
 static const char *const w_sql[W_COUNT] = {
     [W_KEY_GET] = "SELECT fingerprint, job_id FROM idempotency_keys WHERE key = ?1",
@@ -88,13 +88,15 @@ static const char *const w_sql[W_COUNT] = {
     [W_STUDY_FP] = "SELECT id FROM studies WHERE fingerprint = ?1 AND dismissed = 0",
     [W_STUDY_PUT] = "INSERT INTO studies (study_json, fingerprint, size, created_ms, updated_ms) VALUES (?1, ?2, ?3, ?4, ?4)",
     [W_STUDY_DISMISS] = "UPDATE studies SET dismissed = 1, updated_ms = ?2 WHERE id = ?1",
+    [W_STUDY_KEY_GET] = "SELECT fingerprint, study_id FROM study_keys WHERE key = ?1",
+    [W_STUDY_KEY_PUT] = "INSERT INTO study_keys (key, fingerprint, study_id, created_ms) VALUES (?1, ?2, ?3, ?4)",
     [W_BEGIN] = "BEGIN IMMEDIATE",
     [W_COMMIT] = "COMMIT",
     [W_ROLLBACK] = "ROLLBACK",
 };
 
 enum { R_JOB, R_CASE, R_RESOLVED, R_RESULT, R_PROV, R_ARTIFACT, R_LIST, R_LIST_STATUS, R_COUNTS,
-       R_ACCEPTED, R_PROV_PARTS, R_STUDY, R_STUDY_LIST, R_STUDY_COUNTS, R_STUDY_MEMBERS, R_STUDY_JOBS, R_COUNT };
+       R_ACCEPTED, R_PROV_PARTS, R_STUDY, R_STUDY_LIST, R_STUDY_COUNTS, R_STUDY_MEMBERS, R_STUDY_PAGE, R_STUDY_JOBS, R_COUNT };
 #define JOB_COLS "id, status, progress, message, created_ms, started_ms, finished_ms, updated_ms, " \
                  "attempts, error_code, error_path, error_message, case_sha256, hash"
 static const char *const r_sql[R_COUNT] = {
@@ -115,6 +117,9 @@ static const char *const r_sql[R_COUNT] = {
                 "(SELECT count(*) FROM jobs WHERE study_id = ?1) FROM studies WHERE id = ?1",
     [R_STUDY_LIST] = "SELECT id FROM studies WHERE id > ?1 AND (?3 = 0 OR dismissed = 0) ORDER BY id LIMIT ?2",
     [R_STUDY_COUNTS] = "SELECT status, count(*) FROM jobs WHERE study_id = ?1 GROUP BY status",
+    [R_STUDY_PAGE] = "SELECT j.member, j.id, j.status, CASE WHEN ?2 THEN r.result_json END, j.error_message "
+                     "FROM jobs j LEFT JOIN results r ON r.job_id = j.id WHERE j.study_id = ?1 AND j.member >= ?3 "
+                     "ORDER BY j.member LIMIT ?4",
     [R_STUDY_MEMBERS] = "SELECT j.member, j.id, j.status, CASE WHEN ?2 THEN r.result_json END, j.error_message "
                         "FROM jobs j LEFT JOIN results r ON r.job_id = j.id WHERE j.study_id = ?1 ORDER BY j.member",
     [R_STUDY_JOBS] = "SELECT " JOB_COLS " FROM jobs WHERE study_id = ?3 AND id > ?1 ORDER BY id LIMIT ?2",
@@ -602,8 +607,47 @@ static int insert_job(sq_store *s, wtd_submit_op *op, sqlite3_int64 k)
     return run_stmt(st) == SQLITE_DONE ? 0 : -1;
 }
 
-/* A new study, or the live one with the same fingerprint (WTD_EXISTING). */
+static int apply_study_row(sq_store *s, wtd_study_put_op *op);
+
+/* The study of the Idempotency-Key (1 with op->err.rc KEY_REPLAY or KEY_MISMATCH), 0 none. */
+static int study_key_lookup(sq_store *s, wtd_study_put_op *op)
+{
+    sqlite3_stmt *st = s->ws[W_STUDY_KEY_GET];
+    bind_text(st, 1, op->idem_key);
+    int rc = sqlite3_step(st), hit = 0;
+    if (rc == SQLITE_ROW) {
+        int same = strcmp((const char *)sqlite3_column_text(st, 0), op->fingerprint) == 0;
+        op->study_id = sqlite3_column_int64(st, 1);
+        op->op.err.rc = same ? WTD_KEY_REPLAY : WTD_KEY_MISMATCH;
+        hit = 1;
+    }
+    sqlite3_reset(st);
+    sqlite3_clear_bindings(st);
+    return ok_rc(rc) ? hit : -1;
+}
+
+static int study_key_put(sq_store *s, wtd_study_put_op *op)
+{
+    sqlite3_stmt *st = s->ws[W_STUDY_KEY_PUT];
+    bind_text(st, 1, op->idem_key);
+    bind_text(st, 2, op->fingerprint);
+    sqlite3_bind_int64(st, 3, op->study_id);
+    sqlite3_bind_int64(st, 4, op->now_ms);
+    return run_stmt(st) == SQLITE_DONE ? 0 : -1;
+}
+
+/* A new study, or the live one with the same fingerprint (WTD_EXISTING), or the study of the
+ * Idempotency-Key; a new key is kept with the study it names. */
 static int apply_study_put(sq_store *s, wtd_study_put_op *op)
+{
+    int k = op->idem_key ? study_key_lookup(s, op) : 0;
+    if (k != 0) return k < 0 ? -1 : 0;
+    int put = apply_study_row(s, op);
+    if (put == 0 && op->idem_key) put = study_key_put(s, op);
+    return put;
+}
+
+static int apply_study_row(sq_store *s, wtd_study_put_op *op)
 {
     sqlite3_stmt *st = s->ws[W_STUDY_FP];
     bind_text(st, 1, op->fingerprint);
@@ -1219,6 +1263,37 @@ static wtd_rc sq_study_members(wtd_store *base, int64_t id, int with_results, wt
     return reader_put(s, r, st, rc, 0, e);
 }
 
+static wtd_rc sq_study_members_page(wtd_store *base, int64_t id, int64_t from, int limit, int with_results, wtd_member_fn cb,
+                                    void *user, int *n, wtd_err *e)
+{
+    sq_store *s = (sq_store *)base;
+    reader *r = reader_get(s);
+    sqlite3_stmt *st = r->st[R_STUDY_PAGE];
+    sqlite3_bind_int64(st, 1, id);
+    sqlite3_bind_int(st, 2, with_results);
+    sqlite3_bind_int64(st, 3, from);
+    sqlite3_bind_int(st, 4, limit);
+    int rc;
+    *n = 0;
+    while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+        wtd_member_row m = {sqlite3_column_int64(st, 0), sqlite3_column_int64(st, 1), state_of_text(sqlite3_column_text(st, 2)),
+                            (const char *)sqlite3_column_text(st, 3), (const char *)sqlite3_column_text(st, 4)};
+        (*n)++;
+        if (cb(user, &m)) {
+            rc = SQLITE_DONE;
+            break;
+        }
+    }
+    return reader_put(s, r, st, rc, 0, e);
+}
+
+/* One node a database file: its expander holds every study. */
+static wtd_rc sq_study_claim(wtd_store *base, int64_t id, int64_t now_ms, wtd_err *e)
+{
+    (void)base, (void)id, (void)now_ms, (void)e;
+    return WTD_OK;
+}
+
 static wtd_rc sq_study_jobs(wtd_store *base, int64_t id, int64_t after, int limit, wtd_job_fn cb, void *user, int *n,
                             wtd_err *e)
 {
@@ -1271,5 +1346,7 @@ const wtd_store_ops wtd_store_sqlite = {
     .study_list = sq_study_list,
     .study_counts = sq_study_counts,
     .study_members = sq_study_members,
+    .study_members_page = sq_study_members_page,
+    .study_claim = sq_study_claim,
     .study_jobs = sq_study_jobs,
 };

@@ -1,4 +1,7 @@
-/* report.c - result-section builders and exports (see report.h).
+/* report.c - result-section builders and exports (see report.h). The tract's tube and the
+ * trajectory's path are written from typed views (wt_tube_src, the trajectory record), filled
+ * from the stage results by result_export.c or read here from a stored document; CSV and the
+ * path VTK of a stored document are written from the section object.
  *
  * CSV: the equal-length arrays of a section become columns (a series of 3-vectors becomes
  * three columns, "position_m" -> "position_x_m", "position_y_m", "position_z_m"); scalar
@@ -201,54 +204,395 @@ static wt_status export_csv(json_t *sec, sbuf *b, wt_error *err)
     return WT_OK;
 }
 
-/* Legacy VTK of a section's polyline: the points are the 3-vector series "centerline_m" (tract)
- * or "position_m" (trajectory), joined in order by one line; the first other numeric series of
- * the same length becomes the active scalars, every other numeric or 3-vector series a FIELD
- * array (solver/output/vtk.c). */
-static wt_status export_vtk_polyline(json_t *sec, const char *section, char **buf, size_t *len, wt_error *err)
+/* Legacy VTK (ASCII POLYDATA) of a section's polyline: the points are the 3-vector series
+ * "centerline_m" (tract) or "position_m" (trajectory), joined in order by one line; every other
+ * numeric series of the same length becomes point data (SCALARS), every other 3-vector series a
+ * VECTORS field. Shared by the sections that have a centre line. */
+static wt_status export_vtk_polyline(json_t *sec, const char *section, sbuf *b, wt_error *err)
 {
     const char *pkey = json_object_get(sec, "centerline_m") ? "centerline_m" : "position_m";
     json_t *pts = json_object_get(sec, pkey);
     size_t n = json_array_size(pts);
     if (n < 2 || !is_vec3(json_array_get(pts, 0)))
         return wt_error_set(err, WT_EUNSUPPORTED, "", "the '%s' section has no centre line to write as VTK", section);
-    wt__vtk_poly p = {0};
-    p.x = malloc(3 * n * sizeof *p.x);
-    p.station = malloc(n * sizeof *p.station);
-    p.line = malloc(n * sizeof *p.line);
-    double *vals = malloc(3 * n * sizeof *vals);
-    p.failed = !p.x || !p.station || !p.line || !vals;
-    for (size_t i = 0; !p.failed && i < n; i++) {
-        json_t *e = json_array_get(pts, i);
-        for (size_t d = 0; d < 3; d++) p.x[3 * i + d] = json_number_value(json_array_get(e, d));
-        p.station[i] = p.line[i] = i;
+    sb_printf(b, "# vtk DataFile Version 3.0\nwoundtract %s centre line (%s, m)\nASCII\nDATASET POLYDATA\nPOINTS %zu double\n",
+              section, pkey, n);
+    for (size_t i = 0; i < n; i++) {
+        json_t *p = json_array_get(pts, i);
+        sb_printf(b, "%.10g %.10g %.10g\n", json_number_value(json_array_get(p, 0)), json_number_value(json_array_get(p, 1)),
+                  json_number_value(json_array_get(p, 2)));
     }
-    p.np = p.cap = p.nline = n;
+    sb_printf(b, "LINES 1 %zu\n%zu", n + 1, n);
+    for (size_t i = 0; i < n; i++) sb_printf(b, " %zu", i);
+    sb_printf(b, "\nPOINT_DATA %zu\n", n);
     const char *key;
     json_t *v;
     json_object_foreach(sec, key, v) {
-        if (p.failed || !json_is_array(v) || json_array_size(v) != n || strcmp(key, pkey) == 0) continue;
+        if (!json_is_array(v) || json_array_size(v) != n || strcmp(key, pkey) == 0) continue;
         json_t *first = json_array_get(v, 0);
-        int nc = is_vec3(first) ? 3 : json_is_number(first) ? 1 : 0;
-        if (!nc) continue;
-        for (size_t i = 0; i < n; i++) {
-            json_t *e = json_array_get(v, i);
-            for (int d = 0; d < nc; d++) vals[(size_t)nc * i + (size_t)d] = json_number_value(nc == 3 ? json_array_get(e, (size_t)d) : e);
-        }
-        /* the active scalars come first: a 3-vector array waits behind the first number series */
-        wt__vtk_station_array(&p, key, vals, nc, 0);
-        if (p.na >= 2 && p.a[0].ncomp == 3 && p.a[p.na - 1].ncomp == 1) {
-            wt__vtk_array t = p.a[0];
-            p.a[0] = p.a[p.na - 1];
-            p.a[p.na - 1] = t;
+        if (is_vec3(first)) {
+            sb_printf(b, "VECTORS %s double\n", key);
+            for (size_t i = 0; i < n; i++) {
+                json_t *e = json_array_get(v, i);
+                sb_printf(b, "%.10g %.10g %.10g\n", json_number_value(json_array_get(e, 0)),
+                          json_number_value(json_array_get(e, 1)), json_number_value(json_array_get(e, 2)));
+            }
+        } else if (json_is_number(first)) {
+            sb_printf(b, "SCALARS %s double 1\nLOOKUP_TABLE default\n", key);
+            for (size_t i = 0; i < n; i++) sb_printf(b, "%.10g\n", json_number_value(json_array_get(v, i)));
         }
     }
-    free(vals);
-    char title[96];
-    snprintf(title, sizeof title, "woundtract %s centre line (%s, m)", section, pkey);
-    *buf = wt__vtk_legacy(&p, title, len);
-    wt__vtk_poly_free(&p);
-    return *buf ? WT_OK : wt_error_set(err, WT_ENOMEM, "", "out of memory");
+    return WT_OK;
+}
+
+/* ---- tract: VTK and STL -------------------------------------------------------------------- */
+
+#define TRACT_RING 24
+
+typedef struct tube {
+    size_t n, m;         /* stations, points per ring */
+    double *x;           /* (n m + n) x 3 points: rings, then the centreline */
+    double *nrm;         /* normals, same layout */
+    double *rp, *rt, *sm, *eps; /* per station */
+    int has_eps;
+    size_t ntri;
+    unsigned (*tri)[3];
+} tube;
+
+static void tube_free(tube *t)
+{
+    free(t->x);
+    free(t->nrm);
+    free(t->rp);
+    free(t->rt);
+    free(t->sm);
+    free(t->eps);
+    free(t->tri);
+}
+
+
+static double finite_or(double x, double dflt) { return isfinite(x) ? x : dflt; }
+
+void wt__tube_src_free(wt_tube_src *v)
+{
+    free(v->buf);
+    memset(v, 0, sizeof *v);
+}
+
+static wt_status tube_src_alloc(wt_tube_src *v, size_t n, wt_error *err)
+{
+    memset(v, 0, sizeof *v);
+    v->buf = malloc(13 * (n ? n : 1) * sizeof *v->buf);
+    if (!v->buf) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
+    v->n = n;
+    v->s = v->buf;
+    v->rp = v->s + n;
+    v->rt = v->rp + n;
+    v->eps = v->rt + n;
+    v->c = v->eps + n;
+    v->T = v->c + 3 * n;
+    v->N = v->T + 3 * n;
+    return WT_OK;
+}
+
+static wt_status tube_too_short(wt_error *err)
+{
+    return wt_error_set(err, WT_ENODATA, "", "the tract section has no tube to export (fewer than 2 stations)");
+}
+
+static wt_status tube_station_bad(size_t k, wt_error *err)
+{
+    return wt_error_set(err, WT_EPARSE, "", "tract station %zu lacks its centreline point or frame", k);
+}
+
+static int vec3_finite(wt_vec3 a, double *out)
+{
+    out[0] = a.x, out[1] = a.y, out[2] = a.z;
+    return isfinite(a.x) && isfinite(a.y) && isfinite(a.z);
+}
+
+/* The tube of the tract stage's typed results: a number that is not finite counts as the
+ * document's null (0; a frame without it is refused), as the reader of stored documents does. */
+wt_status wt__tube_src_typed(const wt_tract *t, const wt_strain_out *so, wt_tube_src *v, wt_error *err)
+{
+    size_t n = t->n;
+    if (n < 2) return tube_too_short(err);
+    wt_status s = tube_src_alloc(v, n, err);
+    if (s != WT_OK) return s;
+    v->has_eps = so && so->n == n;
+    for (size_t k = 0; k < n; k++) {
+        const wt_tract_station *S = &t->st[k];
+        v->s[k] = finite_or(S->s, 0.0);
+        v->rp[k] = finite_or(S->r_perm, 0.0);
+        v->rt[k] = finite_or(S->r_tmax, 0.0);
+        v->eps[k] = v->has_eps && so->wall.valid[k] ? finite_or(so->wall.max_over_time[k], 0.0) : 0.0;
+        if (!vec3_finite(S->c, v->c + 3 * k) || !vec3_finite(S->T, v->T + 3 * k) || !vec3_finite(S->N, v->N + 3 * k)) {
+            wt__tube_src_free(v);
+            return tube_station_bad(k, err);
+        }
+    }
+    return WT_OK;
+}
+
+/* The tube of a stored document's tract section (and the strain section's largest principal
+ * wall strain when the document has it). */
+
+static wt_status tube_build(const wt_tube_src *v, tube *t, wt_error *err)
+{
+    memset(t, 0, sizeof *t);
+    size_t n = v->n;
+    t->has_eps = v->has_eps;
+    size_t m = TRACT_RING, np = n * m + n;
+    t->n = n;
+    t->m = m;
+    t->ntri = 2 * m * (n - 1) + 2 * m;
+    t->x = malloc(3 * np * sizeof *t->x);
+    t->nrm = malloc(3 * np * sizeof *t->nrm);
+    t->rp = malloc(n * sizeof(double));
+    t->rt = malloc(n * sizeof(double));
+    t->sm = malloc(n * sizeof(double));
+    t->eps = malloc(n * sizeof(double));
+    t->tri = malloc(t->ntri * sizeof *t->tri);
+    if (!t->x || !t->nrm || !t->rp || !t->rt || !t->sm || !t->eps || !t->tri) {
+        tube_free(t);
+        return wt_error_set(err, WT_ENOMEM, "", "out of memory");
+    }
+    double rmax = 0;
+    for (size_t k = 0; k < n; k++) rmax = fmax(rmax, v->rp[k]);
+    double floor_r = rmax > 0 ? 1e-3 * rmax : 1e-9;
+    for (size_t k = 0; k < n; k++) {
+        const double *ck = v->c + 3 * k, *T = v->T + 3 * k, *N = v->N + 3 * k;
+        double B[3] = {T[1] * N[2] - T[2] * N[1], T[2] * N[0] - T[0] * N[2], T[0] * N[1] - T[1] * N[0]};
+        t->rp[k] = v->rp[k];
+        t->rt[k] = v->rt[k];
+        t->sm[k] = v->s[k];
+        t->eps[k] = v->eps[k];
+        double r = fmax(t->rp[k], floor_r);
+        for (size_t j = 0; j < m; j++) {
+            double ph = 2.0 * M_PI * (double)j / (double)m, cs = cos(ph), sn = sin(ph);
+            for (int d = 0; d < 3; d++) {
+                double dir = cs * N[d] + sn * B[d];
+                t->x[3 * (k * m + j) + d] = ck[d] + r * dir;
+                t->nrm[3 * (k * m + j) + d] = dir;
+            }
+        }
+        for (int d = 0; d < 3; d++) {
+            t->x[3 * (n * m + k) + d] = ck[d];
+            t->nrm[3 * (n * m + k) + d] = T[d];
+        }
+    }
+    size_t q = 0;
+    for (size_t k = 0; k + 1 < n; k++)
+        for (size_t j = 0; j < m; j++) {
+            unsigned a = (unsigned)(k * m + j), b = (unsigned)(k * m + (j + 1) % m);
+            unsigned c2 = (unsigned)((k + 1) * m + j), d2 = (unsigned)((k + 1) * m + (j + 1) % m);
+            t->tri[q][0] = a, t->tri[q][1] = b, t->tri[q][2] = c2, q++;
+            t->tri[q][0] = b, t->tri[q][1] = d2, t->tri[q][2] = c2, q++;
+        }
+    unsigned c0 = (unsigned)(n * m), c1 = (unsigned)(n * m + n - 1);
+    for (size_t j = 0; j < m; j++) {
+        unsigned a = (unsigned)j, b = (unsigned)((j + 1) % m);
+        t->tri[q][0] = c0, t->tri[q][1] = b, t->tri[q][2] = a, q++;
+        unsigned a2 = (unsigned)((n - 1) * m + j), b2 = (unsigned)((n - 1) * m + (j + 1) % m);
+        t->tri[q][0] = c1, t->tri[q][1] = a2, t->tri[q][2] = b2, q++;
+    }
+    return WT_OK;
+}
+
+static void vtk_scalars(sbuf *b, const tube *t, const char *name, const double *v)
+{
+    sb_printf(b, "SCALARS %s double 1\nLOOKUP_TABLE default\n", name);
+    for (size_t k = 0; k < t->n; k++)
+        for (size_t j = 0; j < t->m; j++) sb_printf(b, "%.10g\n", v[k]);
+    for (size_t k = 0; k < t->n; k++) sb_printf(b, "%.10g\n", v[k]);
+}
+
+static wt_status export_vtk(const wt_tube_src *v, sbuf *b, wt_error *err)
+{
+    tube t;
+    wt_status s = tube_build(v, &t, err);
+    if (s != WT_OK) return s;
+    size_t np = t.n * t.m + t.n;
+    sb_printf(b, "# vtk DataFile Version 3.0\nwoundtract tract: permanent cavity surface and centreline\nASCII\n"
+                 "DATASET POLYDATA\nPOINTS %zu double\n", np);
+    for (size_t i = 0; i < np; i++) sb_printf(b, "%.10g %.10g %.10g\n", t.x[3 * i], t.x[3 * i + 1], t.x[3 * i + 2]);
+    sb_printf(b, "POLYGONS %zu %zu\n", t.ntri, 4 * t.ntri);
+    for (size_t i = 0; i < t.ntri; i++) sb_printf(b, "3 %u %u %u\n", t.tri[i][0], t.tri[i][1], t.tri[i][2]);
+    sb_printf(b, "LINES 1 %zu\n%zu", t.n + 1, t.n);
+    for (size_t k = 0; k < t.n; k++) sb_printf(b, " %zu", t.n * t.m + k);
+    sb_printf(b, "\nPOINT_DATA %zu\n", np);
+    vtk_scalars(b, &t, "s_m", t.sm);
+    vtk_scalars(b, &t, "r_permanent_m", t.rp);
+    vtk_scalars(b, &t, "r_temporary_max_m", t.rt);
+    if (t.has_eps) vtk_scalars(b, &t, "max_principal_strain", t.eps);
+    sb_printf(b, "NORMALS normals double\n");
+    for (size_t i = 0; i < np; i++)
+        sb_printf(b, "%.10g %.10g %.10g\n", t.nrm[3 * i], t.nrm[3 * i + 1], t.nrm[3 * i + 2]);
+    tube_free(&t);
+    return WT_OK;
+}
+
+static wt_status export_stl(const wt_tube_src *src, sbuf *b, wt_error *err)
+{
+    tube t;
+    wt_status s = tube_build(src, &t, err);
+    if (s != WT_OK) return s;
+    sb_printf(b, "solid woundtract_tract\n");
+    for (size_t i = 0; i < t.ntri; i++) {
+        const double *p0 = t.x + 3 * t.tri[i][0], *p1 = t.x + 3 * t.tri[i][1], *p2 = t.x + 3 * t.tri[i][2];
+        double u[3], v[3], nn[3];
+        for (int d = 0; d < 3; d++) {
+            u[d] = p1[d] - p0[d];
+            v[d] = p2[d] - p0[d];
+        }
+        nn[0] = u[1] * v[2] - u[2] * v[1];
+        nn[1] = u[2] * v[0] - u[0] * v[2];
+        nn[2] = u[0] * v[1] - u[1] * v[0];
+        double L = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+        for (int d = 0; d < 3; d++) nn[d] = L > 0 ? nn[d] / L : 0;
+        sb_printf(b, "  facet normal %.9g %.9g %.9g\n    outer loop\n", nn[0], nn[1], nn[2]);
+        for (int k = 0; k < 3; k++) {
+            const double *p = t.x + 3 * t.tri[i][k];
+            sb_printf(b, "      vertex %.10g %.10g %.10g\n", p[0], p[1], p[2]);
+        }
+        sb_printf(b, "    endloop\n  endfacet\n");
+    }
+    sb_printf(b, "endsolid woundtract_tract\n");
+    tube_free(&t);
+    return WT_OK;
+}
+
+/* ---- the trajectory's path, from the record ------------------------------------------------- */
+
+/* A component as the document's reader sees it: null (not finite) reads as 0. */
+static double comp(double x) { return isfinite(x) ? x : 0.0; }
+
+static void vtk_vec3s(sbuf *b, const char *name, const wt_traj *tr, wt_vec3 (*get)(const wt_traj *, size_t, const void *),
+                      const void *ctx)
+{
+    sb_printf(b, "VECTORS %s double\n", name);
+    for (size_t i = 0; i < tr->n; i++) {
+        wt_vec3 v = get(tr, i, ctx);
+        sb_printf(b, "%.10g %.10g %.10g\n", comp(v.x), comp(v.y), comp(v.z));
+    }
+}
+
+static wt_vec3 get_v(const wt_traj *tr, size_t i, const void *ctx) { (void)ctx; return tr->s[i].v; }
+static wt_vec3 get_omega(const wt_traj *tr, size_t i, const void *ctx) { (void)ctx; return tr->s[i].omega; }
+static wt_vec3 get_force(const wt_traj *tr, size_t i, const void *ctx) { (void)ctx; return tr->s[i].force; }
+static wt_vec3 get_moment(const wt_traj *tr, size_t i, const void *ctx) { (void)ctx; return tr->s[i].moment; }
+static wt_vec3 get_axis(const wt_traj *tr, size_t i, const void *ctx)
+{
+    int col = *(const int *)ctx;
+    return wt_v3(tr->s[i].rot[0][col], tr->s[i].rot[1][col], tr->s[i].rot[2][col]);
+}
+static wt_vec3 get_key_point(const wt_traj *tr, size_t i, const void *ctx)
+{
+    wt_vec3 rel = wt_v3_sub(*(const wt_vec3 *)ctx, tr->body_com);
+    return wt_v3_add(tr->s[i].x, wt_m3_apply(tr->s[i].rot, rel));
+}
+
+typedef enum traj_scalar { TS_T, TS_DEPTH, TS_SPEED, TS_YAW, TS_YAW_FLIGHT, TS_WORK } traj_scalar;
+
+static void vtk_traj_scalars(sbuf *b, const char *name, const wt_traj *tr, traj_scalar what)
+{
+    sb_printf(b, "SCALARS %s double 1\nLOOKUP_TABLE default\n", name);
+    for (size_t i = 0; i < tr->n; i++) {
+        const wt_traj_sample *s = &tr->s[i];
+        double x = what == TS_T       ? s->t
+                   : what == TS_DEPTH ? wt_v3_dot(wt_v3_sub(s->x, tr->start), tr->direction)
+                   : what == TS_SPEED ? wt_v3_norm(s->v)
+                   : what == TS_YAW   ? s->yaw
+                   : what == TS_YAW_FLIGHT ? wt__traj_sample_yaw_flight(s, tr->direction)
+                                           : s->work;
+        sb_printf(b, "%.10g\n", x);
+    }
+}
+
+/* The trajectory's VTK from its record: the polyline of the centre of mass with the series of
+ * the trajectory section as point data, in the section's order (traj_json.c). */
+static wt_status export_vtk_traj(const wt_traj *tr, sbuf *b, wt_error *err)
+{
+    size_t n = tr->n;
+    if (n < 2) return wt_error_set(err, WT_EUNSUPPORTED, "", "the 'trajectory' section has no centre line to write as VTK");
+    sb_printf(b, "# vtk DataFile Version 3.0\nwoundtract trajectory centre line (position_m, m)\nASCII\nDATASET POLYDATA\n"
+                 "POINTS %zu double\n", n);
+    for (size_t i = 0; i < n; i++)
+        sb_printf(b, "%.10g %.10g %.10g\n", comp(tr->s[i].x.x), comp(tr->s[i].x.y), comp(tr->s[i].x.z));
+    sb_printf(b, "LINES 1 %zu\n%zu", n + 1, n);
+    for (size_t i = 0; i < n; i++) sb_printf(b, " %zu", i);
+    sb_printf(b, "\nPOINT_DATA %zu\n", n);
+    static const int col_x = 0, col_y = 1;
+    vtk_traj_scalars(b, "t_s", tr, TS_T);
+    vtk_traj_scalars(b, "depth_m", tr, TS_DEPTH);
+    vtk_traj_scalars(b, "speed_mps", tr, TS_SPEED);
+    vtk_vec3s(b, "velocity_mps", tr, get_v, NULL);
+    vtk_vec3s(b, "angular_velocity_radps", tr, get_omega, NULL);
+    vtk_vec3s(b, "axis_x", tr, get_axis, &col_x);
+    vtk_vec3s(b, "axis_y", tr, get_axis, &col_y);
+    vtk_traj_scalars(b, "yaw_rad", tr, TS_YAW);
+    vtk_traj_scalars(b, "yaw_flight_rad", tr, TS_YAW_FLIGHT);
+    vtk_vec3s(b, "force_n", tr, get_force, NULL);
+    vtk_vec3s(b, "moment_nm", tr, get_moment, NULL);
+    vtk_traj_scalars(b, "work_j", tr, TS_WORK);
+    for (size_t k = 0; k < tr->n_key_points; k++) {
+        char key[48];
+        snprintf(key, sizeof key, "key_point_%zu_m", k);
+        vtk_vec3s(b, key, tr, get_key_point, &tr->key_points[k]);
+    }
+    return WT_OK;
+}
+
+/* ---- one export ---------------------------------------------------------------------------- */
+
+wt_status wt__export_check(const char *section, wt_format f, int present, wt_error *err)
+{
+    if (!present) return wt_error_set(err, WT_ENOTFOUND, "", "the result has no '%s' section", section);
+    if (!wt_section_offers(wt_section_find(section), f))
+        return wt_error_set(err, WT_EUNSUPPORTED, "", "format '%s' is not defined for the '%s' section",
+                            (unsigned)f < WT_FMT_COUNT ? wt_format_names[f] : "?", section);
+    return WT_OK;
+}
+
+wt_status wt__export_write(const wt_export_src *src, wt_format f, char **buf, size_t *len, wt_error *err)
+{
+    *buf = NULL;
+    *len = 0;
+    sbuf b = {0};
+    wt_status s = WT_OK;
+    switch (f) {
+    case WT_FMT_JSON: {
+        char *t = wt_json_text(src->sec, WT_JSON_INDENT(2), WT_REAL_SHORTEST, NULL);
+        if (!t) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
+        *buf = t;
+        *len = strlen(t);
+        return WT_OK;
+    }
+    case WT_FMT_CSV: s = export_csv(src->sec, &b, err); break;
+    /* the tract's VTK is the tube surface with its centre line; the trajectory's its path */
+    case WT_FMT_VTK:
+        s = src->tube     ? export_vtk(src->tube, &b, err)
+            : src->traj   ? export_vtk_traj(src->traj, &b, err)
+                          : export_vtk_polyline(src->sec, src->section, &b, err);
+        break;
+    case WT_FMT_STL:
+        s = src->tube ? export_stl(src->tube, &b, err)
+                      : wt_error_set(err, WT_EUNSUPPORTED, "", "the '%s' section has no surface to write as STL", src->section);
+        break;
+    case WT_FMT_PULSE:
+    case WT_FMT_BIOGEARS:
+        if (!src->bleed) return wt_error_set(err, WT_EUNSUPPORTED, "", "the '%s' section has no bleeding flow", src->section);
+        return f == WT_FMT_PULSE ? wt__export_pulse(src->bleed, buf, len, err) : wt__export_biogears(src->bleed, buf, len, err);
+    default: s = wt_error_set(err, WT_EUNSUPPORTED, "", "unknown format %d", (int)f); break;
+    }
+    if (s == WT_OK && b.failed) s = wt_error_set(err, WT_ENOMEM, "", "out of memory");
+    if (s != WT_OK) {
+        free(b.p);
+        return s;
+    }
+    *buf = b.p;
+    *len = b.len;
+    return WT_OK;
 }
 
 /* tract.vtk, tract.stl, strain.vtk from the typed views (vtk_view.h). */
@@ -317,52 +661,30 @@ int wt__report_has_data(json_t *result, const char *section, wt_format f)
     return has;
 }
 
-/* Checks section and format against the result and the table of sections. */
-static wt_status offered(json_t *result, const char *section, wt_format f, wt_error *err)
-{
-    if (!json_object_get(result, section)) return wt_error_set(err, WT_ENOTFOUND, "", "the result has no '%s' section", section);
-    if (!wt_section_offers(wt_section_find(section), f))
-        return wt_error_set(err, WT_EUNSUPPORTED, "", "format '%s' is not defined for the '%s' section",
-                            (unsigned)f < WT_FMT_COUNT ? wt_format_names[f] : "?", section);
-    return WT_OK;
-}
-
 wt_status wt_report_files(json_t *result, const char *section, wt_format f,
                           int (*each)(void *ctx, const char *name, const char *data, size_t len), void *ctx, wt_error *err)
 {
-    wt_status s = offered(result, section, f, err);
+    wt_status s = wt__export_check(section, f, json_object_get(result, section) != NULL, err);
     if (s == WT_OK && f != WT_FMT_TAR)
         s = wt_error_set(err, WT_EUNSUPPORTED, "", "format '%s' is one file, not an archive", wt_format_names[f]);
     return s == WT_OK ? export_files(result, section, each, ctx, err) : s;
 }
 
+/* A stored document: its one reader fills the views the tube and bleeding writers take. */
 wt_status wt_report_export(json_t *result, const char *section, wt_format f, char **buf, size_t *len,
                            wt_error *err)
 {
     *buf = NULL;
     *len = 0;
-    wt_status so = offered(result, section, f, err);
-    if (so != WT_OK) return so;
     json_t *sec = json_object_get(result, section);
+    wt_status s = wt__export_check(section, f, sec != NULL, err);
+    if (s != WT_OK) return s;
+    /* the tract's tube, the strain's offset cylinders and the time series: from their typed
+     * views of the whole result (vtk_view.h), since they join sections */
     const wt_section *row = wt_section_find(section);
     int is_tube = row == wt_section_at(WT_SECTION_TRACT) || row == wt_section_at(WT_SECTION_STRAIN);
-    sbuf b = {0};
-    wt_status s = WT_OK;
-    switch (f) {
-    case WT_FMT_JSON: {
-        char *t = wt_json_text(sec, WT_JSON_INDENT(2), WT_REAL_SHORTEST, NULL);
-        if (!t) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
-        *buf = t;
-        *len = strlen(t);
-        return WT_OK;
-    }
-    case WT_FMT_CSV: s = export_csv(sec, &b, err); break;
-    /* the tract's VTK is the tube surface with its centre line, the strain's the offset
-     * cylinders; other sections' their path */
-    case WT_FMT_VTK:
-        return is_tube ? export_tube(result, section, f, buf, len, err) : export_vtk_polyline(sec, section, buf, len, err);
-    case WT_FMT_STL: return export_tube(result, section, f, buf, len, err);
-    case WT_FMT_TAR: {
+    if (((f == WT_FMT_VTK || f == WT_FMT_STL) && is_tube)) return export_tube(result, section, f, buf, len, err);
+    if (f == WT_FMT_TAR) {
         wt__tar t = {0};
         s = export_files(result, section, wt__tar_add, &t, err);
         if (s == WT_OK && wt__tar_finish(&t) != 0) s = wt_error_set(err, WT_ENOMEM, "", "out of memory");
@@ -374,16 +696,15 @@ wt_status wt_report_export(json_t *result, const char *section, wt_format f, cha
         *len = t.len;
         return WT_OK;
     }
-    case WT_FMT_PULSE: return wt__export_pulse(sec, buf, len, err);
-    case WT_FMT_BIOGEARS: return wt__export_biogears(sec, buf, len, err);
-    default: s = wt_error_set(err, WT_EUNSUPPORTED, "", "unknown format %d", (int)f); break;
+    wt_export_src src = {sec, section, NULL, NULL, NULL};
+    wt_tube_src ts = {0};
+    wt_bleed_src bleed = {0};
+    if (f == WT_FMT_PULSE || f == WT_FMT_BIOGEARS) {
+        if ((s = wt__bleed_src_json(sec, &bleed, err)) != WT_OK) return s;
+        src.bleed = &bleed;
     }
-    if (s == WT_OK && b.failed) s = wt_error_set(err, WT_ENOMEM, "", "out of memory");
-    if (s != WT_OK) {
-        free(b.p);
-        return s;
-    }
-    *buf = b.p;
-    *len = b.len;
-    return WT_OK;
+    s = wt__export_write(&src, f, buf, len, err);
+    wt__tube_src_free(&ts);
+    wt__bleed_src_free(&bleed);
+    return s;
 }

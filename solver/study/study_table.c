@@ -88,6 +88,18 @@ wt_status wt_study_table_set(wt_study_table *t, size_t i, wt_member_status st, c
     return WT_OK;
 }
 
+size_t wt_study_table_reset_failed(wt_study_table *t)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < t->n; i++) {
+        if (t->status[i] != WT_MEMBER_FAILED) continue;
+        t->status[i] = WT_MEMBER_PENDING;
+        for (size_t k = 0; k < t->s->n_responses; k++) t->y[i * t->s->n_responses + k] = NAN;
+        n++;
+    }
+    return n;
+}
+
 wt_member_status wt_study_table_status(const wt_study_table *t, size_t i) { return (wt_member_status)t->status[i]; }
 
 void wt_study_table_counts(const wt_study_table *t, size_t counts[5])
@@ -151,6 +163,24 @@ void wt_study_csv_row(const wt_study_table *t, size_t i, const char *job, FILE *
             csv_field(f, text);
         } else {
             csv_number(f, t->is_text[k] == 1 ? NAN : t->y[i * s->n_responses + k]);
+        }
+    }
+    fputc('\n', f);
+}
+
+void wt_study_csv_member(const wt_study *s, size_t i, const char *job, wt_member_status st, const double *x, const wt_study_value *y,
+                         FILE *f)
+{
+    fprintf(f, "%zu,", i);
+    csv_field(f, job ? job : "");
+    fprintf(f, ",%s", wt_member_status_name(st));
+    for (size_t j = 0; j < s->n_inputs; j++) csv_number(f, x[j]);
+    for (size_t k = 0; k < s->n_responses; k++) {
+        if (y && y[k].text[0]) {
+            fputc(',', f);
+            csv_field(f, y[k].text);
+        } else {
+            csv_number(f, y ? y[k].num : NAN);
         }
     }
     fputc('\n', f);

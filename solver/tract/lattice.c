@@ -39,6 +39,10 @@ typedef struct lat {
     double *inv_R, *inv_m, *inv_dR2; /* precomputed for the right-hand side */
     double Es, lam, ef, phi;
     spring *sp; /* 0..N-1 radial, N..2N-1 hoop */
+    /* the law of spring k in its branch as one formula (spring_coefs): x = e - off, stress
+     * kp x (1 - x / d2) for x >= 0, kn x / (1 + x) below; and the volume */
+    double *off, *kp, *d2, *kn, *vol;
+    double *fa, *fb; /* scratch of the right-hand side: cell j's force on its nodes j, j + 1 */
     long nrhs;
 } lat;
 
@@ -188,92 +192,112 @@ static void area_strain(const lat *L, int j, const double *y, double *W, double 
     *W1 = 0.5 * lam * (1.0 - 1.0 / (J * J));
 }
 
-/* Stress of a radial or hoop spring (the law of wt__lattice_spring_stress with the constants
- * precomputed: the right-hand side's inner loop). */
-static inline double stress_fast(const lat *L, const spring *s, double e)
+/* The right-hand side of the linear chain (checks: linear springs E e and area springs). */
+static int rhs_linear(const lat *L, const double y[], double dy[])
 {
-    double E = L->Es, ef = L->ef;
-    switch (s->branch) {
-    case BR_LOADING: return e >= 0 ? E * e * (1.0 - e / (2.0 * ef)) : E * e / (1.0 + e);
-    case BR_ELASTIC: {
-        double er = L->phi * s->em, x = e - er;
-        return x >= 0 ? s->ku * x : s->ku * x / (1.0 + x);
-    }
-    default: {
-        double ec = L->phi * ef;
-        if (e >= ec) return 0.0;
-        double x = e - ec;
-        return E * x / (1.0 + x);
-    }
-    }
-}
-
-static int rhs(double t, const double y[], double dy[], void *params)
-{
-    (void)t;
-    lat *L = params;
     const wt_lattice_params *p = L->p;
-    const int N = L->N, linear = p->linear;
+    const int N = L->N;
     const double eta = p->viscosity, inv_h = 1.0 / L->h, Es = L->Es, lam = L->lam;
     const double *v = y + N;
-    L->nrhs++;
     double *F = dy + N; /* accumulate forces in the acceleration slots */
     for (int i = 0; i < N; i++) {
         dy[i] = v[i];
         F[i] = 0;
     }
     double dv = 0;
-    /* cells: radial and area springs */
     for (int j = 0; j + 1 < N; j++) {
         double e = (y[j + 1] - y[j]) * inv_h - 1.0, rate = (v[j + 1] - v[j]) * inv_h;
-        const spring *s = &L->sp[j];
-        double sig;
-        if (linear) {
-            sig = Es * e;
-        } else {
-            if (!(e > -1.0 + 1e-9)) return GSL_EDOM; /* crushed to zero length: smaller step */
-            sig = stress_fast(L, s, e);
-        }
-        sig += eta * rate;
-        dv += eta * rate * rate * s->vol;
-        double f = s->vol * sig * inv_h;
-        /* area spring: W = (lambda/2)(J - 1)^2 / J, dW/dJ = (lambda/2)(1 - 1/J^2) */
-        double Ra = L->R[j], Rb = Ra + L->h, ga, gb;
-        if (linear) {
-            double eA = 2.0 * (Rb * (y[j + 1] - Rb) - Ra * (y[j] - Ra)) * L->inv_dR2[j];
-            double W1 = lam * eA;
-            ga = 2.0 * M_PI * Ra * W1;
-            gb = 2.0 * M_PI * Rb * W1;
-        } else {
-            double J = (y[j + 1] * y[j + 1] - y[j] * y[j]) * L->inv_dR2[j];
-            if (!(J > 1e-9)) return GSL_EDOM;
-            double W1 = 0.5 * lam * (1.0 - 1.0 / (J * J));
-            ga = 2.0 * M_PI * y[j] * W1;
-            gb = 2.0 * M_PI * y[j + 1] * W1;
-        }
-        F[j] += f + ga;
-        F[j + 1] -= f + gb;
+        double sig = Es * e + eta * rate;
+        dv += eta * rate * rate * L->sp[j].vol;
+        double f = L->sp[j].vol * sig * inv_h;
+        double Ra = L->R[j], Rb = Ra + L->h;
+        double eA = 2.0 * (Rb * (y[j + 1] - Rb) - Ra * (y[j] - Ra)) * L->inv_dR2[j];
+        double W1 = lam * eA;
+        F[j] += f + 2.0 * M_PI * Ra * W1;
+        F[j + 1] -= f + 2.0 * M_PI * Rb * W1;
+    }
+    for (int i = 0; i < N; i++) {
+        double iR = L->inv_R[i], e = y[i] * iR - 1.0, rate = v[i] * iR;
+        double sig = Es * e + eta * rate;
+        dv += eta * rate * rate * L->sp[N + i].vol;
+        F[i] -= L->sp[N + i].vol * sig * iR;
+    }
+    double vb = v[N - 1];
+    F[N - 1] -= L->kext * (y[N - 1] - L->Rout) + L->cb * vb;
+    for (int i = 0; i < N; i++) F[i] *= L->inv_m[i];
+    dy[2 * N] = dv;
+    dy[2 * N + 1] = L->cb * vb * vb;
+    return GSL_SUCCESS;
+}
+
+/* The stress of a spring at x = e - off in the one-formula law of spring_coefs. */
+static inline double law_stress(double x, double kp, double d2, double kn)
+{
+    double pos = kp * x * (1.0 - x / d2), neg = kn * x / (1.0 + x);
+    return x >= 0 ? pos : neg;
+}
+
+/* The right-hand side is built for AVX-512, AVX2 with FMA and baseline x86-64, the best picked
+ * when the library loads (GCC function multiversioning, as the 6-DOF engine's element loops). */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define SIMD_CLONES
+#endif
+
+/* The right-hand side: node velocities and accelerations, the power of the dashpots and of the
+ * radiation dashpot. The cells' and hoops' loops carry no branch (the law as selects, the crushed
+ * test as a flag), so that they vectorise; a crushed cell (or hoop, or area) returns GSL_EDOM,
+ * for a smaller step. */
+SIMD_CLONES
+static int rhs(double t, const double y[], double dy[], void *params)
+{
+    (void)t;
+    lat *L = params;
+    const wt_lattice_params *p = L->p;
+    L->nrhs++;
+    if (p->linear) return rhs_linear(L, y, dy);
+    const int N = L->N;
+    const double eta = p->viscosity, inv_h = 1.0 / L->h, hlam = 0.5 * L->lam, twopi = 2.0 * M_PI;
+    const double *restrict v = y + N, *restrict off = L->off, *restrict kp = L->kp, *restrict d2 = L->d2,
+                           *restrict kn = L->kn, *restrict vol = L->vol, *restrict inv_dR2 = L->inv_dR2;
+    double *restrict fa = L->fa, *restrict fb = L->fb, *restrict F = dy + N;
+    const double *restrict inv_R = L->inv_R;
+    double dv = 0, bad = 0;
+    /* cells: radial and area springs; W = (lambda/2)(J - 1)^2 / J, dW/dJ = (lambda/2)(1 - 1/J^2) */
+#pragma omp simd reduction(+ : dv, bad)
+    for (int j = 0; j < N - 1; j++) {
+        double e = (y[j + 1] - y[j]) * inv_h - 1.0, rate = (v[j + 1] - v[j]) * inv_h;
+        double J = (y[j + 1] * y[j + 1] - y[j] * y[j]) * inv_dR2[j];
+        bad += (e > -1.0 + 1e-9 && J > 1e-9) ? 0.0 : 1.0;
+        double sig = law_stress(e - off[j], kp[j], d2[j], kn[j]) + eta * rate;
+        dv += eta * rate * rate * vol[j];
+        double f = vol[j] * sig * inv_h, W1 = hlam * (1.0 - 1.0 / (J * J));
+        fa[j] = f + twopi * y[j] * W1;
+        fb[j] = f + twopi * y[j + 1] * W1;
     }
     /* hoop springs */
+#pragma omp simd reduction(+ : dv, bad)
     for (int i = 0; i < N; i++) {
-        const spring *s = &L->sp[N + i];
-        double iR = L->inv_R[i], e = y[i] * iR - 1.0, rate = v[i] * iR;
-        double sig;
-        if (linear) {
-            sig = Es * e;
-        } else {
-            if (!(e > -1.0 + 1e-9)) return GSL_EDOM;
-            sig = stress_fast(L, s, e);
-        }
-        sig += eta * rate;
-        dv += eta * rate * rate * s->vol;
-        F[i] -= s->vol * sig * iR;
+        double iR = inv_R[i], e = y[i] * iR - 1.0, rate = v[i] * iR;
+        bad += e > -1.0 + 1e-9 ? 0.0 : 1.0;
+        int k = N + i;
+        double sig = law_stress(e - off[k], kp[k], d2[k], kn[k]) + eta * rate;
+        dv += eta * rate * rate * vol[k];
+        F[i] = -(vol[k] * sig * iR);
     }
+    if (bad != 0) return GSL_EDOM; /* crushed to zero length or area: a smaller step */
+    F[0] += fa[0];
+    for (int i = 1; i + 1 < N; i++) F[i] += fa[i] - fb[i - 1];
+    F[N - 1] -= fb[N - 2];
     /* the medium beyond the last node: its static stiffness (Lame's cavity, traction 2 mu u / R)
      * and the radiation dashpot */
     double vb = v[N - 1];
     F[N - 1] -= L->kext * (y[N - 1] - L->Rout) + L->cb * vb;
-    for (int i = 0; i < N; i++) F[i] *= L->inv_m[i];
+    for (int i = 0; i < N; i++) {
+        dy[i] = v[i];
+        F[i] *= L->inv_m[i];
+    }
     dy[2 * N] = dv;
     dy[2 * N + 1] = L->cb * vb * vb;
     return GSL_SUCCESS;
@@ -336,6 +360,28 @@ static void set_elastic(const lat *L, spring *s, double em)
     s->ku = L->Es * (1.0 - em / (2.0 * L->ef)) / (1.0 - L->phi);
 }
 
+/* The one-formula law of every spring from its branch (wt__lattice_spring_stress's cases): loading x = e,
+ * kp = kn = E, d2 = 2 e_f; unloading x = e - phi e_m, kp = kn = k_u, no quadratic term (d2
+ * infinite); torn x = e - phi e_f, no tension (kp = 0), kn = E. */
+static void spring_coefs(lat *L)
+{
+    for (int k = 0; k < 2 * L->N; k++) {
+        const spring *s = &L->sp[k];
+        L->vol[k] = s->vol;
+        switch (s->branch) {
+        case BR_LOADING:
+            L->off[k] = 0.0, L->kp[k] = L->Es, L->d2[k] = 2.0 * L->ef, L->kn[k] = L->Es;
+            break;
+        case BR_ELASTIC:
+            L->off[k] = L->phi * s->em, L->kp[k] = s->ku, L->d2[k] = INFINITY, L->kn[k] = s->ku;
+            break;
+        default:
+            L->off[k] = L->phi * L->ef, L->kp[k] = 0.0, L->d2[k] = INFINITY, L->kn[k] = L->Es;
+            break;
+        }
+    }
+}
+
 /* Brings every spring's branch in line with the state (used at t = 0 and after each event,
  * when near-simultaneous switches may already be past). Returns the number of switches. */
 static int normalise(lat *L, const double *y)
@@ -359,6 +405,7 @@ static int normalise(lat *L, const double *y)
             n++;
         }
     }
+    spring_coefs(L);
     return n;
 }
 
@@ -368,24 +415,50 @@ typedef struct interp {
     double t0, *y0, *dydt0, *yerr;
     double t1, *y1, *dydt1; /* the step's end, for Hermite interpolation */
     int dim;
+    double t_ex, *y_ex;     /* the last state reached by a single step (t_ex NaN: none) */
 } interp;
 
 /* y(t) for t0 < t <= t1 by one step from (t0, y0): accurate to the step's tolerance. */
 static int interp_at(interp *ip, double t, double *y)
 {
-    memcpy(y, ip->y0, (size_t)ip->dim * sizeof *y);
+    size_t sz = (size_t)ip->dim * sizeof *y;
+    if (t == ip->t_ex) {
+        memcpy(y, ip->y_ex, sz);
+        return GSL_SUCCESS;
+    }
+    memcpy(y, ip->y0, sz);
     if (t == ip->t0) return GSL_SUCCESS;
-    return gsl_odeiv2_step_apply(ip->s, ip->t0, t - ip->t0, y, ip->yerr, ip->dydt0, NULL, ip->sys);
+    int st = gsl_odeiv2_step_apply(ip->s, ip->t0, t - ip->t0, y, ip->yerr, ip->dydt0, NULL, ip->sys);
+    ip->t_ex = st == GSL_SUCCESS ? t : NAN;
+    if (st == GSL_SUCCESS) memcpy(ip->y_ex, y, sz);
+    return st;
 }
 
-/* y(t) by cubic Hermite interpolation between the step's ends (values and derivatives): no
- * right-hand side evaluations, error O(h^4); for outputs and for the first estimate of events. */
+/* y(t) between the step's ends without right-hand side evaluations: the radii by quintic
+ * Hermite interpolation of their values, velocities and accelerations at both ends (error
+ * O(h^6)), the velocities as its derivative (O(h^5)), the two energy accumulators by cubic
+ * Hermite interpolation. For outputs, the wall's turning point and the location of events. */
 static void herm_at(const interp *ip, double t, double *y)
 {
-    double h = ip->t1 - ip->t0, th = h > 0 ? (t - ip->t0) / h : 1.0, th2 = th * th, th3 = th2 * th;
-    double h00 = 2 * th3 - 3 * th2 + 1, h10 = th3 - 2 * th2 + th, h01 = -2 * th3 + 3 * th2, h11 = th3 - th2;
-    for (int i = 0; i < ip->dim; i++)
-        y[i] = h00 * ip->y0[i] + h10 * h * ip->dydt0[i] + h01 * ip->y1[i] + h11 * h * ip->dydt1[i];
+    double h = ip->t1 - ip->t0, th = h > 0 ? (t - ip->t0) / h : 1.0, t2 = th * th, t3 = t2 * th, t4 = t3 * th,
+           t5 = t4 * th;
+    int N = (ip->dim - 2) / 2;
+    /* the quintic basis and its derivative (per unit theta) */
+    double q0 = 1 - 10 * t3 + 15 * t4 - 6 * t5, q1 = th - 6 * t3 + 8 * t4 - 3 * t5;
+    double q2 = 0.5 * (t2 - 3 * t3 + 3 * t4 - t5), q3 = 10 * t3 - 15 * t4 + 6 * t5;
+    double q4 = -4 * t3 + 7 * t4 - 3 * t5, q5 = 0.5 * (t3 - 2 * t4 + t5);
+    double d0 = -30 * t2 + 60 * t3 - 30 * t4, d1 = 1 - 18 * t2 + 32 * t3 - 15 * t4;
+    double d2 = 0.5 * (2 * th - 9 * t2 + 12 * t3 - 5 * t4), d4 = -12 * t2 + 28 * t3 - 15 * t4;
+    double d5 = 0.5 * (3 * t2 - 8 * t3 + 5 * t4);
+    double ih = h > 0 ? 1.0 / h : 0.0, hh = h * h;
+    const double *y0 = ip->y0, *y1 = ip->y1, *f0 = ip->dydt0, *f1 = ip->dydt1;
+    for (int i = 0; i < N; i++) {
+        double a = y0[i], b = y1[i], va = f0[i], vb = f1[i], aa = f0[N + i], ab = f1[N + i];
+        y[i] = q0 * a + q1 * h * va + q2 * hh * aa + q3 * b + q4 * h * vb + q5 * hh * ab;
+        y[N + i] = d0 * (a - b) * ih + d1 * va + d2 * h * aa + d4 * vb + d5 * h * ab;
+    }
+    double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + th, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+    for (int i = 2 * N; i < ip->dim; i++) y[i] = h00 * y0[i] + h10 * h * f0[i] + h01 * y1[i] + h11 * h * f1[i];
 }
 
 /* Event function value of spring k (kind 0: branch switch, 1: turning point) at state y. */
@@ -398,14 +471,16 @@ static double event_value(const lat *L, int k, int kind, const double *y)
 }
 
 /* The Illinois variant of regula falsi for the crossing g = 0 in (a, b] with g(a) < 0 <= g(b),
- * g evaluated on states from eval (Hermite or single steps); returns a time where g >= 0 within
- * 1e-13 of the step (or |g| at roundoff). */
+ * g evaluated on states from eval (the interpolant, or single steps when exact); returns a time
+ * where g >= 0 within 1e-13 of the step (or |g| at roundoff). On single steps from the step's
+ * start the solution is known only to the step's tolerance, so there the search ends within
+ * 1e-10 of the step or after 12 evaluations. */
 static double illinois(const lat *L, interp *ip, int exact, int k, int kind, double a, double ga, double b, double gb,
                        double *ytmp)
 {
-    int side = 0;
-    double tol = 1e-13 * (ip->t1 - ip->t0), gtol = 1e-12 * (fabs(ga) + fabs(gb));
-    for (int it = 0; it < 100 && b - a > tol && gb > gtol; it++) {
+    int side = 0, itmax = exact ? 12 : 100;
+    double tol = (exact ? 1e-10 : 1e-13) * (ip->t1 - ip->t0), gtol = 1e-12 * (fabs(ga) + fabs(gb));
+    for (int it = 0; it < itmax && b - a > tol && gb > gtol; it++) {
         double c = (a * gb - b * ga) / (gb - ga);
         if (!(c > a && c < b)) c = 0.5 * (a + b);
         if (exact) interp_at(ip, c, ytmp);
@@ -427,22 +502,17 @@ static double illinois(const lat *L, interp *ip, int exact, int k, int kind, dou
     return b;
 }
 
-/* The crossing located on the Hermite interpolant, then confirmed (and if need be refined) on
- * single integrator steps, so that the returned time has g >= 0 on the integrated solution. */
+/* The crossing located on the interpolant (quintic in the radii: its error in time is a small
+ * fraction of the step's tolerance), then taken on a single integrator step just past it: where
+ * g >= 0 there, that is the switch (the common case: one step); else the crossing lies later and
+ * is searched on single steps up to b. The returned time has g >= 0 on the integrated solution. */
 static double locate(const lat *L, interp *ip, int k, int kind, double a, double ga, double b, double gb, double *ytmp)
 {
     double th = illinois(L, ip, 0, k, kind, a, ga, b, gb, ytmp);
-    double tc = fmin(b, th + 1e-12 * (ip->t1 - ip->t0));
+    double tc = fmin(b, th + 1e-10 * (ip->t1 - ip->t0));
     interp_at(ip, tc, ytmp);
     double gc = event_value(L, k, kind, ytmp);
-    if (gc >= 0) {
-        /* the exact crossing lies in (a, tc]; it is near th: bracket from below */
-        double ta = fmax(a, th - 1e-9 * (ip->t1 - ip->t0));
-        interp_at(ip, ta, ytmp);
-        double gaa = event_value(L, k, kind, ytmp);
-        if (gaa < 0) return illinois(L, ip, 1, k, kind, ta, gaa, tc, gc, ytmp);
-        return illinois(L, ip, 1, k, kind, a, ga, tc, gc, ytmp);
-    }
+    if (gc >= 0) return tc;
     return illinois(L, ip, 1, k, kind, tc, gc, b, gb, ytmp);
 }
 
@@ -507,19 +577,18 @@ typedef struct run {
     gsl_odeiv2_system sys;
     gsl_odeiv2_step *step, *step_i; /* the integration, and single steps for event location */
     gsl_odeiv2_control *ctl;
-    gsl_odeiv2_evolve *ev;
     interp ip;
     size_t cap;                     /* of the result's output arrays */
 } run;
 
 static void run_free(run *R)
 {
-    if (R->ev) gsl_odeiv2_evolve_free(R->ev);
     if (R->ctl) gsl_odeiv2_control_free(R->ctl);
     if (R->step) gsl_odeiv2_step_free(R->step);
     if (R->step_i) gsl_odeiv2_step_free(R->step_i);
     free(R->ascale);
     free(R->L.sp);
+    free(R->L.off);
     free(R->mem);
 }
 
@@ -565,13 +634,13 @@ static wt_status run_alloc(run *R, const wt_lattice_params *p)
     R->c_s = sqrt(mu / p->density);
     L->cb = p->absorbing ? p->density * R->c * 2.0 * M_PI * L->Rout : 0.0;
     L->kext = 4.0 * M_PI * mu;
-    R->mem = malloc((size_t)(7 * N + (7 + NSUB) * dim) * sizeof *R->mem);
+    R->mem = malloc((size_t)(7 * N + (8 + NSUB) * dim) * sizeof *R->mem);
     L->sp = calloc((size_t)(2 * N), sizeof *L->sp);
+    L->off = malloc((size_t)(12 * N) * sizeof *L->off);
     R->step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, (size_t)dim);
     R->step_i = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, (size_t)dim);
     R->ascale = malloc((size_t)dim * sizeof *R->ascale);
-    R->ev = gsl_odeiv2_evolve_alloc((size_t)dim);
-    if (!R->mem || !L->sp || !R->step || !R->step_i || !R->ascale || !R->ev) return WT_ENOMEM;
+    if (!R->mem || !L->sp || !L->off || !R->step || !R->step_i || !R->ascale) return WT_ENOMEM;
     L->R = R->mem;
     L->A = L->R + N;
     L->m = L->A + N;
@@ -579,11 +648,14 @@ static wt_status run_alloc(run *R, const wt_lattice_params *p)
     L->inv_R = L->V + N;
     L->inv_m = L->inv_R + N;
     L->inv_dR2 = L->inv_m + N;
+    L->kp = L->off + 2 * N, L->d2 = L->kp + 2 * N, L->kn = L->d2 + 2 * N, L->vol = L->kn + 2 * N;
+    L->fa = L->vol + 2 * N, L->fb = L->fa + N;
     R->y = L->inv_dR2 + N, R->y0 = R->y + dim, R->ytmp = R->y0 + dim, R->dydt0 = R->ytmp + dim;
     R->yerr = R->dydt0 + dim, R->dydt1 = R->yerr + dim, R->dycur = R->dydt1 + dim, R->ysub = R->dycur + dim;
+    double *y_ex = R->ysub + (size_t)NSUB * dim;
     chain_geometry(L);
     R->sys = (gsl_odeiv2_system){rhs, NULL, (size_t)dim, L};
-    R->ip = (interp){R->step_i, &R->sys, 0, R->y0, R->dydt0, R->yerr, 0, R->y, R->dydt1, dim};
+    R->ip = (interp){R->step_i, &R->sys, 0, R->y0, R->dydt0, R->yerr, 0, R->y, R->dydt1, dim, NAN, y_ex};
     return WT_OK;
 }
 
@@ -616,10 +688,12 @@ static double initial_state(lat *L, double *y)
     return e_in > 0 ? e_in : 0;
 }
 
-/* The error control: absolute tolerances from the problem's scales (a thousandth of the
- * relative tolerance of the wall radius, of the larger of the wall speed and the recoil speed
- * c_s e_f, and of the energy given): near rest a fixed absolute tolerance on velocities would
- * force tiny steps. */
+/* The error control: absolute tolerances from the problem's scales: on the radii a thousandth
+ * of the relative tolerance of the wall radius, on the velocities the relative tolerance of the
+ * larger of the wall speed and the recoil speed c_s e_f, on the two energy accumulators a
+ * thousandth of it of the energy given. Near rest a tighter absolute tolerance on velocities
+ * would force tiny steps (while a node's velocity passes through zero), and the energy identity
+ * is relative to the energy given, whose velocity scale this is. */
 static wt_status control_new(run *R, double e_input)
 {
     const lat *L = &R->L;
@@ -630,7 +704,7 @@ static wt_status control_new(run *R, double e_input)
     double esc = e_input > 0 ? e_input : 0.5 * p->density * vsc * vsc * p->r_wall * p->r_wall;
     for (int i = 0; i < N; i++) {
         R->ascale[i] = atol_r;
-        R->ascale[N + i] = atol_r / p->r_wall * vsc;
+        R->ascale[N + i] = p->rtol * vsc;
     }
     R->ascale[2 * N] = R->ascale[2 * N + 1] = atol_r / p->r_wall * esc;
     R->ctl = gsl_odeiv2_control_scaled_new(1.0, p->rtol, 1.0, 0.0, R->ascale, (size_t)R->dim);
@@ -674,6 +748,25 @@ static double spring_switch(run *R, int k, int kind, double t0, double t1, brack
     return INFINITY;
 }
 
+/* Which of spring k's switching functions change sign between the step's start and one of its
+ * sub-interval states (bit 0: branch switch, bit 1: turning point), from its strain and strain
+ * rate there alone: spring_switch, which brackets and locates the crossing, need only be asked
+ * about these. The spring is not torn (a torn one has no switch). */
+static int may_switch(const run *R, int k)
+{
+    const lat *L = &R->L;
+    const spring *s = &L->sp[k];
+    double e, rate, thr = s->branch == BR_LOADING ? L->p->failure_strain : s->em;
+    strain_of(L, k, R->y0, &e, &rate);
+    int mask = 0, want0 = e - thr <= 0, want1 = s->branch == BR_LOADING && -rate < 0;
+    for (int q = 0; q < NSUB && (want0 || want1); q++) {
+        strain_of(L, k, R->ysub + (size_t)q * R->dim, &e, &rate);
+        if (want0 && e - thr > 0) mask |= 1, want0 = 0;
+        if (want1 && -rate >= 0) mask |= 2, want1 = 0;
+    }
+    return mask;
+}
+
 /* The earliest branch switch of any spring in the step (t0, t1]: its time (INFINITY: none),
  * spring and kind. States inside the step (Hermite) are sampled, so that a switch that comes
  * and goes within one step (a spring reloaded past its largest strain and unloaded again) is
@@ -686,10 +779,13 @@ static double earliest_switch(run *R, double t0, double t1, int *k_ev, int *kind
     for (int q = 0; q < NSUB - 1; q++) herm_at(&R->ip, t0 + (t1 - t0) * (q + 1) / NSUB, R->ysub + (size_t)q * dim);
     memcpy(R->ysub + (size_t)(NSUB - 1) * dim, R->y, (size_t)dim * sizeof *R->y);
     double t_est = INFINITY;
-    bracket best = {-1, 0, 0, 0, 0, 0}, br;
+    bracket best = {-1, 0, 0, 0, 0, 0}, br = best;
+    const lat *L = &R->L;
     for (int k = 0; k < 2 * N; k++) {
-        if (k == N - 1) continue;
+        if (k == N - 1 || L->p->linear || L->sp[k].branch == BR_FAILED) continue;
+        int mask = may_switch(R, k);
         for (int kind = 0; kind < 2; kind++) {
+            if (!(mask & (1 << kind))) continue;
             double tk = spring_switch(R, k, kind, t0, t1, &br);
             if (tk < t_est) t_est = tk, best = br;
         }
@@ -718,7 +814,6 @@ static void apply_switch(run *R, double t_ev, int k_ev, int kind_ev, wt_lattice_
         s->em = e;
     }
     normalise(L, R->y);
-    gsl_odeiv2_evolve_reset(R->ev);
     res->events++;
     /* interpolate over (t0, t_ev] from the exact state */
     R->ip.t1 = t_ev;
@@ -763,6 +858,35 @@ static wt_status record_outputs(run *R, double t, size_t *k_out, wt_lattice_resu
     return WT_OK;
 }
 
+/* One adaptive step from (t, y0) with the derivative dydt0 already known (the previous step's
+ * end: the first stage is not evaluated again), to R->y at the new *t: the step is retried with
+ * the size the error control gives until its error is within the tolerance (halved when the
+ * right-hand side rejects a stage, a cell crushed). *h is the next step's size. */
+static int take_step(run *R, double *t, double t_max, double *h)
+{
+    size_t sz = (size_t)R->dim * sizeof *R->y;
+    for (int tries = 0; tries < 200; tries++) {
+        double hs = fmin(*h, t_max - *t), hn = hs;
+        if (!(hs > 0) || *t + hs == *t) return GSL_EFAILED;
+        memcpy(R->y, R->y0, sz);
+        int st = gsl_odeiv2_step_apply(R->step, *t, hs, R->y, R->yerr, R->dydt0, NULL, &R->sys);
+        if (st == GSL_EFAULT || st == GSL_EBADFUNC) return st;
+        if (st != GSL_SUCCESS) {
+            *h = 0.5 * hs;
+            continue;
+        }
+        if (gsl_odeiv2_control_hadjust(R->ctl, R->step, R->y, R->yerr, R->dydt0, &hn) == GSL_ODEIV_HADJ_DEC) {
+            *h = hn;
+            continue;
+        }
+        *t = hs == t_max - *t ? t_max : *t + hs;
+        *h = hn;
+        return GSL_SUCCESS;
+    }
+    memcpy(R->y, R->y0, sz);
+    return GSL_EFAILED;
+}
+
 /* Integrates from the initial state until the kinetic energy has stayed below decay E_in for a
  * window (4 shear-wave transits of the lattice) or t_max; returns the end time in *t. */
 static wt_status integrate(run *R, wt_lattice_result *res, double *t_end, double window, wt_progress *pg, wt_error *err)
@@ -782,7 +906,7 @@ static wt_status integrate(run *R, wt_lattice_result *res, double *t_end, double
         memcpy(R->dydt0, R->dycur, (size_t)dim * sizeof *R->y);
         double t0 = t;
         if (hstep > p->dt_out) hstep = p->dt_out;
-        int gs = gsl_odeiv2_evolve_apply(R->ev, R->ctl, R->step, &R->sys, &t, p->t_max, &hstep, R->y);
+        int gs = take_step(R, &t, p->t_max, &hstep);
         if (gs != GSL_SUCCESS) {
             st = wt_error_set(err, wt_status_from_gsl(gs), "", "lattice integration failed at t = %.6g s: %s", t,
                               gsl_strerror(gs));
@@ -790,6 +914,7 @@ static wt_status integrate(run *R, wt_lattice_result *res, double *t_end, double
         }
         nsteps++;
         R->ip.t0 = t0;
+        R->ip.t_ex = NAN;
         R->ip.t1 = t;
         GSL_ODEIV_FN_EVAL(&R->sys, t, R->y, R->dydt1);
         int k_ev = -1, kind_ev = 0;

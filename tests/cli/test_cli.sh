@@ -2,14 +2,7 @@
 # tests/cli/test_cli.sh - the bin/wt contract: outputs, exit codes (0 ok, 1 solver failure,
 # 2 invalid input with a JSON error naming the field on stderr, 64 usage).
 set -u
-: "${WT_BIN:=bin}"
-wt=$WT_BIN/wt
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n=0
-ok() { n=$((n + 1)); echo "ok - $1"; }
-nok() { n=$((n + 1)); echo "not ok - $1"; }
-check() { if eval "$2"; then ok "$1"; else nok "$1"; fi; }
+. "$(dirname "$0")/lib.sh"
 
 cat > "$tmp/case.json" <<'J'
 {"projectile": {"diameter": "0.25 in", "density": "8.0 g/cm3"}, "impact": {"velocity": "1170 ft/s"}}
@@ -116,4 +109,4 @@ check "penetration.depth_m is printed alike in the JSON and the CSV ($(cat "$tmp
     "[ -s $tmp/d_json ] && cmp -s $tmp/d_json $tmp/d_csv"
 check "  ... in the shortest form that reads back (at most 17 significant digits, and no trailing 0 digits)" \
     "python3 -c 'import sys; t=open(sys.argv[1]).read().strip(); x=float(t); assert all(float(\"%.*g\" % (p, x)) != x for p in range(1, len(t.replace(\"0.\", \"\").replace(\".\", \"\").lstrip(\"0\").split(\"e\")[0]))), t' $tmp/d_json"
-echo "# $n checks"
+echo "# $n_checks checks"

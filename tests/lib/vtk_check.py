@@ -5,8 +5,9 @@
 #
 #   vtk_check.py RESULT.json TRACT.vtk STRAIN.vtk TRAJECTORY.vtk CAVITY_DIR PROJECTILE_DIR
 #
-# Legacy files: vtkPolyDataReader (which reads the active SCALARS and every FIELD array, as
-# ParaView's legacy reader does). Time series: ParaView opens a .pvd with vtkPVDReader, which is
+# Legacy files: vtkPolyDataReader, which reads the active SCALARS and every FIELD array (the
+# tract and strain files); the trajectory's path, one SCALARS or VECTORS block a series, is read
+# with ReadAllScalars and ReadAllVectors on. Time series: ParaView opens a .pvd with vtkPVDReader, which is
 # ParaView's, not VTK's (plain VTK 9.1's vtkXMLCollectionReader is not wrapped for Python):
 # here the .pvd's XML is read as ParaView reads it (VTKFile type="Collection", one DataSet a
 # time step with its timestep and file), each .vtp with vtkXMLPolyDataReader, and the times
@@ -36,9 +37,12 @@ def close(a, b, tol):
     return abs(a - b) <= tol * max(1.0, abs(b))
 
 
-def read_legacy(path):
+def read_legacy(path, all_attributes=False):
     r = legacy.vtkPolyDataReader()
     r.SetFileName(path)
+    if all_attributes:  # the trajectory's path has one SCALARS / VECTORS block a series
+        r.ReadAllScalarsOn()
+        r.ReadAllVectorsOn()
     r.Update()
     return r, r.GetOutput()
 
@@ -137,7 +141,7 @@ if k0:
     check(worst < 0.01, "strain.vtk: the offset-0 cylinder is the permanent cavity wall (worst %.2g relative)" % worst)
 
 # ---- trajectory.vtk ----
-r, o = read_legacy(sys.argv[4])
+r, o = read_legacy(sys.argv[4], True)
 nt = len(traj["t_s"])
 check(o.GetNumberOfPoints() == nt and o.GetNumberOfLines() == 1, "trajectory.vtk: %d points on one polyline" % nt)
 pd = arrays(o.GetPointData())
