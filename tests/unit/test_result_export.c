@@ -101,9 +101,10 @@ int main(void)
     if (r) {
         int n = compare_all("heart", r);
         /* json of its 8 sections, csv of the 6 with series (body, penetration, trajectory, tract,
-         * strain, bleeding), vtk of the trajectory and of the tract, stl of the tract, pulse and
-         * biogears of the bleeding */
-        CHECK(n == 19, "heart: 19 exports with data (json of 8 sections, csv of 6, 2 vtk, stl, pulse, biogears: %d)", n);
+         * strain, bleeding), vtk of the trajectory, the tract and the strain, stl of the tract,
+         * tar of the tract and the trajectory, pulse and biogears of the bleeding */
+        CHECK(n == 22, "heart: 22 exports with data (json of 8 sections, csv of 6, 3 vtk, stl, 2 tar, pulse, biogears: %d)",
+              n);
         char *buf = NULL;
         size_t len = 0;
         wt_error err = {0};
