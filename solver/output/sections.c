@@ -82,6 +82,8 @@ static const wt_section_key body_keys[] = {
     {"inertia_kgm2", "kg m2", "about the centre of mass, body axes"},
     {"presented_diameter_m", "m", "diameter of the circle of the projected area (Table 1's D)"},
     {"surface", NULL, "triangulation in the body frame: vertices_m, triangles (null for the zero-thickness disc)"},
+    {"surface/vertices_m", "m", "vertices of the triangulation, body frame"},
+    {"surface/triangles", NULL, "vertex indices of each triangle, counter-clockwise seen from outside"},
 };
 
 static const wt_section_key trajectory_keys[] = {
