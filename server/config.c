@@ -20,12 +20,14 @@ void wtd_config_default(wtd_config *c)
     c->workers = n > 0 ? (int)n : 1;
     c->http_threads = 2;
     c->queue_max = 10000;
+    c->backlog_max = 1000000;
     c->job_timeout_s = 300;
     c->grace_s = 30;
     c->running_delay_s = 0.1;
     c->body_max = WT_CASE_MAX_BYTES;
     c->sync_full = 1;
     c->conn_timeout_s = 30;
+    c->header_timeout_s = 10;
     c->conn_limit = 1024;
     c->per_ip_limit = 256;
     c->list_max = 1000;
@@ -41,7 +43,8 @@ void wtd_config_default(wtd_config *c)
 void wtd_config_usage(void)
 {
     fputs("usage: wtd [--config FILE] [--listen HOST:PORT] [--db PATH | --store URL] [--workers N]\n"
-          "           [--http-threads N] [--queue-max N] [--job-timeout S] [--grace S]\n"
+          "           [--http-threads N] [--queue-max N] [--backlog-max N] [--job-timeout S]\n"
+          "           [--grace S] [--header-timeout S]\n"
           "           [--body-max BYTES] [--sync full|normal] [--token-file PATH]\n"
           "           [--conn-timeout S] [--conn-limit N] [--per-ip-limit N] [--list-max N]\n"
           "           [--batch-max N] [--running-delay S] [--node NAME] [--lease S]\n"
@@ -55,7 +58,12 @@ void wtd_config_usage(void)
           "--store postgresql://USER@HOST:PORT/DB (or postgresql: with the PG* variables):\n"
           "a job store shared by several nodes, each with its own --node NAME (default\n"
           "host-pid); a claimed job is leased for --lease S (30), renewed every --heartbeat S\n"
-          "(10); expired leases go back to 'accepted' every --sweep S (5).\n",
+          "(10); expired leases go back to 'accepted' every --sweep S (5).\n"
+          "--queue-max N (10000): accepted jobs a node holds in memory; more are accepted and\n"
+          "wait in the store. --backlog-max N (1000000): submissions get 429 with Retry-After\n"
+          "once the store holds this many accepted jobs.\n"
+          "--header-timeout S (10): a connection that has not sent a request's headers S\n"
+          "seconds after it opened (or after its previous answer) is closed.\n",
           stderr);
 }
 
@@ -119,6 +127,8 @@ static wtd_rc set_opt(wtd_config *c, const char *name, const char *v, wtd_err *e
     INT_OPT("queue-max", queue_max, 1, 10000000)
     INT_OPT("body-max", body_max, 1024, WT_CASE_MAX_BYTES)
     INT_OPT("conn-timeout", conn_timeout_s, 1, 3600)
+    INT_OPT("header-timeout", header_timeout_s, 1, 3600)
+    INT_OPT("backlog-max", backlog_max, 1, 1000000000)
     INT_OPT("conn-limit", conn_limit, 1, 65536)
     INT_OPT("per-ip-limit", per_ip_limit, 1, 65536)
     INT_OPT("list-max", list_max, 1, 100000)

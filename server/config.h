@@ -16,7 +16,8 @@ typedef struct wtd_config {
     double sweep_s;          /* --sweep: 5 s, the expired-lease sweep interval */
     int workers;             /* number of cores */
     int http_threads;        /* 2 */
-    int queue_max;           /* 10000 accepted jobs waiting */
+    int queue_max;           /* 10000 accepted jobs a node holds in memory (the rest wait in the store) */
+    long backlog_max;        /* 1000000 accepted jobs in the store before submissions get 429 */
     double job_timeout_s;    /* 300 */
     double grace_s;          /* 30: SIGTERM waits this long for running jobs */
     double running_delay_s;  /* 0.1: a job is written 'running' once it has run this long */
@@ -25,6 +26,7 @@ typedef struct wtd_config {
     char token_file[512];    /* "" = no token */
     char token[256];         /* read from token_file */
     unsigned conn_timeout_s; /* 30 */
+    unsigned header_timeout_s; /* 10: a request's headers must be in within this long */
     unsigned conn_limit;     /* 1024 */
     unsigned per_ip_limit;   /* 256 */
     int list_max;            /* 1000 */

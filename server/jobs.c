@@ -100,8 +100,16 @@ struct wtd_jobs {
     int want_claim;          /* work may be waiting in the store (guarded by mu) */
     double next_heartbeat;   /* monotonic s (supervisor) */
     atomic_int hb_inflight;  /* heartbeats posted and not yet done */
-    long backlog;            /* accepted jobs in the shared store, counted every 0.1 s (mu) */
+    long backlog;            /* accepted jobs in the store, counted every 0.1 s (mu); a shared
+                              * store's count leaves out the jobs this node has claimed */
+    long since;              /* submissions enqueued since that count (mu) */
     double next_count;       /* monotonic s (supervisor) */
+    /* a local store: the ring holds at most queue_max jobs; the others wait in the store and
+     * are read in id order once the ring has room (refill). All guarded by mu. */
+    int spill;               /* accepted jobs may wait in the store beyond the ring */
+    int64_t cursor;          /* every accepted job up to this id is in the ring or was solved */
+    int64_t enq_max;         /* the largest id enqueued */
+    double next_refill;      /* monotonic s (supervisor) */
     retry_item *retry;       /* jobs to solve again once due (guarded by mu) */
     size_t nretry, retry_cap;
 };
@@ -508,18 +516,72 @@ static void hand_back(wtd_jobs *q, const qitem *it, size_t n, const char *why)
     for (size_t i = 0; i < n; i++) post_requeue(q, it[i].id, it[i].attempt, why);
 }
 
-/* Counts the accepted jobs of the shared store every 0.1 s (mu held; released meanwhile): what
- * wtd_jobs_queued() answers, so that the study expander and Retry-After see the store's
- * backlog, not just this node's claimed jobs. */
+/* Counts the accepted jobs of the store every 0.1 s (mu held; released meanwhile): what
+ * wtd_jobs_queued() answers and the submissions are bounded by (--backlog-max), so that the
+ * study expander, Retry-After and 429 see the store's backlog, not just this node's ring. */
 static void count_backlog(wtd_jobs *q, double now)
 {
-    if (!q->shared || now < q->next_count) return;
+    if (now < q->next_count) return;
     q->next_count = now + 0.1;
+    long since = q->since;
     pthread_mutex_unlock(&q->mu);
     long n = 0;
-    wtd_rc rc = q->store->ops->accepted(q->store, NULL, NULL, &n, NULL);
+    wtd_err e;
+    wtd_rc rc = q->store->ops->accepted(q->store, NULL, NULL, &n, &e);
     pthread_mutex_lock(&q->mu);
-    if (rc == WTD_OK) q->backlog = n;
+    if (rc == WTD_OK) {
+        q->backlog = n;
+        q->since = q->since > since ? q->since - since : 0; /* those counted */
+    }
+}
+
+typedef struct id_list {
+    int64_t *ids;
+    int n, cap;
+} id_list;
+
+static int collect_id(void *user, const wtd_job *j)
+{
+    id_list *l = user;
+    if (l->n < l->cap) l->ids[l->n++] = j->id;
+    return l->n >= l->cap;
+}
+
+/* A local store: once the ring is down to half of queue_max and jobs wait in the store beyond
+ * it, reads the next accepted ones in id order (mu held; released meanwhile). Ids up to the
+ * largest enqueued before the read were committed before it, so the read saw them: the
+ * cursor moves past them and the spill ends when nothing more waits. */
+static void refill(wtd_jobs *q, double now)
+{
+    if (q->shared || !q->spill || q->stopping || now < q->next_refill) return;
+    if (q->count > (size_t)q->cfg.queue_max / 2) return;
+    q->next_refill = now + 0.05;
+    int limit = q->cfg.queue_max - (int)q->count;
+    if (limit > 4096) limit = 4096;
+    if (limit < 1) limit = 1;
+    id_list l = {malloc((size_t)limit * sizeof(int64_t)), 0, limit};
+    if (!l.ids) return;
+    int64_t after = q->cursor, seen = q->enq_max;
+    pthread_mutex_unlock(&q->mu);
+    wtd_state acc = WTD_ACCEPTED;
+    int n = 0;
+    wtd_err e;
+    wtd_rc rc = q->store->ops->list(q->store, &acc, after, limit, collect_id, &l, &n, &e);
+    pthread_mutex_lock(&q->mu);
+    if (rc != WTD_OK) {
+        fprintf(stderr, "wtd: reading the accepted jobs waiting in the store failed (%s): %s\n", wtd_rc_name(rc), e.msg);
+        free(l.ids);
+        return;
+    }
+    for (int i = 0; i < l.n && !q->stopping; i++) {
+        if (l.ids[i] <= q->cursor) continue;
+        if (ring_push(q, (qitem){l.ids[i], 0, NULL}) != 0) break;
+        q->cursor = l.ids[i];
+    }
+    if (l.n < limit && q->cursor < seen) q->cursor = seen;
+    if (l.n < limit && q->enq_max <= q->cursor) q->spill = 0;
+    if (l.n) pthread_cond_broadcast(&q->work);
+    free(l.ids);
 }
 
 /* Claims accepted jobs from the store (mu held; released meanwhile): CLAIM_AHEAD per worker,
@@ -676,6 +738,7 @@ static void *supervisor_main(void *arg)
             }
         }
         count_backlog(q, now);
+        refill(q, now);
         feed(q);
         heartbeat(q, now);
         requeue_due(q, now);
@@ -690,11 +753,13 @@ static void *supervisor_main(void *arg)
     return NULL;
 }
 
+/* The store's accepted jobs at start, id order: the first queue_max into the ring. */
 static void load_one(void *user, int64_t id)
 {
     wtd_jobs *q = user;
-    if (ring_push(q, (qitem){id, 0, NULL}) != 0)
-        fprintf(stderr, "wtd: out of memory queueing job %lld; it stays accepted for the next start\n", (long long)id);
+    if (id > q->enq_max) q->enq_max = id;
+    if (q->spill || (int)q->count >= q->cfg.queue_max || ring_push(q, (qitem){id, 0, NULL}) != 0) q->spill = 1;
+    else q->cursor = id;
 }
 
 /* Records this start of the server with the static part of provenance. */
@@ -746,6 +811,8 @@ wtd_rc wtd_jobs_start(const wtd_jobs_config *cfg, wtd_store *store, const wtd_en
     q->cfg = *cfg;
     if (q->cfg.workers < 1) q->cfg.workers = 1;
     if (q->cfg.cases_max <= 0) q->cfg.cases_max = 64;
+    if (q->cfg.queue_max < 1) q->cfg.queue_max = 1;
+    if (q->cfg.backlog_max <= 0) q->cfg.backlog_max = 1000000;
     if (q->cfg.running_delay_s < 0) q->cfg.running_delay_s = 0;
     q->store = store;
     q->eng = eng;
@@ -761,6 +828,7 @@ wtd_rc wtd_jobs_start(const wtd_jobs_config *cfg, wtd_store *store, const wtd_en
     wtd_rc rc = record_start(q, e);
     if (rc == WTD_OK && (rc = store->ops->accepted(store, load_one, q, &q->loaded, &le)) != WTD_OK)
         wtd_fail(e, rc, "cannot list the accepted jobs of the store: %s", le.msg);
+    q->backlog = q->loaded;
     if (rc != WTD_OK) q->cfg.workers = 0; /* no thread to join */
     if (rc == WTD_OK) rc = start_threads(q, e);
     if (rc == WTD_OK && q->shared && store->ops->set_listener) {
@@ -779,8 +847,9 @@ int wtd_jobs_reserve(wtd_jobs *q)
 {
     pthread_mutex_lock(&q->mu);
     /* also while stopping: a submission that was in flight at the signal is still stored
-     * (and solved at the next start) */
-    int ok = (int)q->count + q->reserved < q->cfg.queue_max;
+     * (and solved at the next start). The bound is the store's backlog, not the ring: the
+     * jobs beyond queue_max wait in the store. */
+    int ok = q->backlog + q->since + q->reserved < q->cfg.backlog_max;
     if (ok) q->reserved++;
     pthread_mutex_unlock(&q->mu);
     return ok;
@@ -793,15 +862,33 @@ void wtd_jobs_release(wtd_jobs *q)
     pthread_mutex_unlock(&q->mu);
 }
 
+/* A local store: 1 when committed job id goes into the ring, 0 when it waits in the store
+ * (the ring is full, or a spill is being read) or a refill has read it already (mu held).
+ * Jobs are enqueued in commit order (the writer's done callbacks), so ids only grow. */
+static int take_local(wtd_jobs *q, int64_t id)
+{
+    q->since++;
+    if (id > q->enq_max) q->enq_max = id;
+    if (id <= q->cursor) return 0;
+    if (q->spill || (int)q->count >= q->cfg.queue_max) {
+        q->spill = 1;
+        return 0;
+    }
+    return 1;
+}
+
 void wtd_jobs_enqueue(wtd_jobs *q, int64_t id)
 {
     pthread_mutex_lock(&q->mu);
     if (q->reserved > 0) q->reserved--;
     if (q->shared) { /* any node may claim it: this one looks at once */
+        q->since++;
         q->want_claim = 1;
         pthread_cond_broadcast(&q->tick);
-    } else if (ring_push(q, (qitem){id, 0, NULL}) != 0)
-        fprintf(stderr, "wtd: out of memory queueing job %lld; it stays accepted for the next start\n", (long long)id);
+    } else if (take_local(q, id)) {
+        if (ring_push(q, (qitem){id, 0, NULL}) != 0) q->spill = 1; /* read from the store later */
+        else q->cursor = id;
+    }
     pthread_cond_signal(&q->work);
     pthread_mutex_unlock(&q->mu);
 }
@@ -830,6 +917,15 @@ void wtd_jobs_enqueue_case(wtd_jobs *q, int64_t id, void *c, const char *case_sh
         wtd_jobs_enqueue(q, id);
         return;
     }
+    pthread_mutex_lock(&q->mu);
+    if (q->reserved > 0) q->reserved--;
+    if (q->cases_reserved > 0) q->cases_reserved--;
+    int take = take_local(q, id);
+    pthread_mutex_unlock(&q->mu);
+    if (!take) { /* it waits in the store: the worker reads and parses it then */
+        q->eng->case_free(c);
+        return;
+    }
     handoff *h = c ? malloc(sizeof *h) : NULL;
     if (h) {
         h->c = c;
@@ -839,13 +935,15 @@ void wtd_jobs_enqueue_case(wtd_jobs *q, int64_t id, void *c, const char *case_sh
         q->eng->case_free(c); /* the worker parses it again */
     }
     pthread_mutex_lock(&q->mu);
-    if (q->reserved > 0) q->reserved--;
-    if (q->cases_reserved > 0) q->cases_reserved--;
-    if (ring_push(q, (qitem){id, 0, h}) != 0) {
-        fprintf(stderr, "wtd: out of memory queueing job %lld; it stays accepted for the next start\n", (long long)id);
+    if (id <= q->cursor || q->spill) { /* a refill read it meanwhile, or it must wait behind a spill */
         handoff_free(q, h);
-    } else if (h) {
-        q->cases++;
+        q->spill = q->spill || id > q->cursor;
+    } else if (ring_push(q, (qitem){id, 0, h}) != 0) {
+        handoff_free(q, h);
+        q->spill = 1;
+    } else {
+        q->cursor = id;
+        if (h) q->cases++;
     }
     pthread_cond_signal(&q->work);
     pthread_mutex_unlock(&q->mu);
@@ -854,7 +952,9 @@ void wtd_jobs_enqueue_case(wtd_jobs *q, int64_t id, void *c, const char *case_sh
 int wtd_jobs_queued(wtd_jobs *q)
 {
     pthread_mutex_lock(&q->mu);
-    long n = (long)q->count + q->backlog;
+    long n = q->backlog + q->since; /* a local store's count includes the ring */
+    if (q->shared) n += (long)q->count;
+    else if (n < (long)q->count) n = (long)q->count;
     pthread_mutex_unlock(&q->mu);
     return n > INT_MAX ? INT_MAX : (int)n;
 }
@@ -880,7 +980,8 @@ int wtd_jobs_alive(wtd_jobs *q)
 int wtd_jobs_retry_after(wtd_jobs *q)
 {
     pthread_mutex_lock(&q->mu);
-    double t = q->ewma_s * (double)q->count / q->cfg.workers;
+    double waiting = (double)(q->backlog + q->since) + (q->shared ? (double)q->count : 0);
+    double t = q->ewma_s * waiting / q->cfg.workers;
     pthread_mutex_unlock(&q->mu);
     int s = (int)(t + 0.999);
     return s < 1 ? 1 : s > 3600 ? 3600 : s;

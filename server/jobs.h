@@ -3,8 +3,12 @@
  * a per-job time limit and a draining stop.
  *
  * The store is the truth and the queue only an index of it: at start the queue is filled
- * with every 'accepted' job in the store (including those a crash left 'running', which the
- * store has put back), and a job enters the queue only after its row is committed.
+ * with the oldest 'accepted' jobs in the store (including those a crash left 'running', which
+ * the store has put back), and a job enters the queue only after its row is committed. The
+ * accepted queue lives in the store: the in-memory queue holds at most queue_max jobs, the
+ * others wait in the store and are read in id order as the queue empties (a shared store's
+ * node claims them instead). Submissions are refused (429) only once the store holds
+ * backlog_max accepted jobs.
  */
 #ifndef WTD_JOBS_H
 #define WTD_JOBS_H
@@ -19,7 +23,8 @@ typedef struct wtd_jobs wtd_jobs;
 
 typedef struct wtd_jobs_config {
     int workers;          /* threads (>= 1) */
-    int queue_max;        /* accepted jobs waiting before submissions get 429 */
+    int queue_max;        /* accepted jobs held in memory (the rest wait in the store) */
+    long backlog_max;     /* accepted jobs in the store before submissions get 429 (0: 10^6) */
     double job_timeout_s; /* a run longer than this is cancelled and fails with "timeout" */
     const char *host;     /* recorded in provenance */
     double running_delay_s; /* a job is recorded 'running' in the store once it has run this
@@ -39,7 +44,7 @@ typedef struct wtd_jobs_config {
 wtd_rc wtd_jobs_start(const wtd_jobs_config *cfg, wtd_store *store, const wtd_engine *eng, wtd_metrics *metrics,
                       wtd_jobs **out, wtd_err *e);
 
-/* Takes one place in the queue for a submission about to be written: 1 taken, 0 queue full.
+/* Takes one place for a submission about to be written: 1 taken, 0 the store's backlog is full.
  * Every place taken is given back by wtd_jobs_enqueue() or wtd_jobs_release(). */
 int wtd_jobs_reserve(wtd_jobs *q);
 void wtd_jobs_release(wtd_jobs *q);
@@ -58,7 +63,7 @@ void wtd_jobs_enqueue_case(wtd_jobs *q, int64_t id, void *c, const char *case_sh
 
 /* Accepted jobs found in the store at start. */
 long wtd_jobs_loaded(wtd_jobs *q);
-/* Jobs waiting, jobs running, workers alive. */
+/* Accepted jobs waiting (in the store; counted every 0.1 s), jobs running, workers alive. */
 int wtd_jobs_queued(wtd_jobs *q);
 int wtd_jobs_running(wtd_jobs *q);
 int wtd_jobs_alive(wtd_jobs *q);

@@ -463,7 +463,8 @@ static wtd_rc submit(wtd_app *app, wtd_req *req, wtd_resp *resp)
     }
     if (!wtd_jobs_reserve(app->jobs)) {
         eng->case_free(c);
-        wtd_resp_error(resp, 429, "queue-full", NULL, "%d jobs are waiting; try again later", wtd_jobs_queued(app->jobs));
+        wtd_resp_error(resp, 429, "queue-full", NULL, "%d accepted jobs are waiting in the store; try again later",
+                       wtd_jobs_queued(app->jobs));
         resp->retry_after = wtd_jobs_retry_after(app->jobs);
         return WTD_DONE;
     }

@@ -243,7 +243,8 @@ typedef struct wtd_store_ops {
                    int *n, wtd_err *e);
     wtd_rc (*counts)(wtd_store *s, long counts[WTD_STATE_COUNT], wtd_err *e);
     /* Ids of the accepted jobs in id order, *n of them: the local queue of a store that is not
-     * shared (a shared store only counts them: its nodes claim their work). */
+     * shared (a shared store only counts them: its nodes claim their work). cb NULL: only the
+     * count, in *n. */
     wtd_rc (*accepted)(wtd_store *s, wtd_id_fn cb, void *user, long *n, wtd_err *e);
     void (*stats)(wtd_store *s, wtd_store_stats *out);
     /* Shared stores (NULL otherwise): from now until close, l (copied) hears of work added and

@@ -94,7 +94,7 @@ static const char *const w_sql[W_COUNT] = {
 };
 
 enum { R_JOB, R_CASE, R_RESOLVED, R_RESULT, R_PROV, R_ARTIFACT, R_LIST, R_LIST_STATUS, R_COUNTS,
-       R_ACCEPTED, R_PROV_PARTS, R_STUDY, R_STUDY_LIST, R_STUDY_COUNTS, R_STUDY_MEMBERS, R_STUDY_JOBS, R_COUNT };
+       R_ACCEPTED, R_ACCEPTED_COUNT, R_PROV_PARTS, R_STUDY, R_STUDY_LIST, R_STUDY_COUNTS, R_STUDY_MEMBERS, R_STUDY_JOBS, R_COUNT };
 #define JOB_COLS "id, status, progress, message, created_ms, started_ms, finished_ms, updated_ms, " \
                  "attempts, error_code, error_path, error_message, case_sha256, hash"
 static const char *const r_sql[R_COUNT] = {
@@ -108,6 +108,7 @@ static const char *const r_sql[R_COUNT] = {
     [R_LIST_STATUS] = "SELECT " JOB_COLS " FROM jobs WHERE status = ?3 AND id > ?1 ORDER BY id LIMIT ?2",
     [R_COUNTS] = "SELECT status, count(*) FROM jobs GROUP BY status",
     [R_ACCEPTED] = "SELECT id FROM jobs WHERE status = 'accepted' ORDER BY id",
+    [R_ACCEPTED_COUNT] = "SELECT count(*) FROM jobs WHERE status = 'accepted'",
     [R_PROV_PARTS] = "SELECT p.provenance_json, p.start_id, s.provenance_json, c.resolved_json "
                      "FROM provenance p LEFT JOIN job_cases c ON c.job_id = p.job_id "
                      "LEFT JOIN server_starts s ON s.id = p.start_id WHERE p.job_id = ?1",
@@ -1135,10 +1136,14 @@ static wtd_rc sq_accepted(wtd_store *base, wtd_id_fn cb, void *user, long *n, wt
 {
     sq_store *s = (sq_store *)base;
     reader *r = reader_get(s);
-    sqlite3_stmt *st = r->st[R_ACCEPTED];
+    sqlite3_stmt *st = r->st[cb ? R_ACCEPTED : R_ACCEPTED_COUNT]; /* no cb: only count them */
     int rc;
     *n = 0;
     while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+        if (!cb) {
+            *n = (long)sqlite3_column_int64(st, 0);
+            continue;
+        }
         cb(user, sqlite3_column_int64(st, 0));
         ++*n;
     }

@@ -241,15 +241,15 @@ for m in 'wtd_jobs{status="succeeded"}' wtd_queue_length wtd_job_duration_second
 done
 stop_wtd
 
-# ---- 429 and 503 with Retry-After: one worker, a queue of one place ----
-start_wtd "$T/q.db" --workers 1 --queue-max 1 || not_ok "wtd starts with --queue-max 1"
+# ---- 429 and 503 with Retry-After: one worker, a backlog of one place ----
+start_wtd "$T/q.db" --workers 1 --queue-max 1 --backlog-max 1 || not_ok "wtd starts with --backlog-max 1"
 i=0
 while [ $i -lt 64 ]; do echo "$i"; i=$((i + 1)); done |
     xargs -P 32 -I{} sh -c 'v=$((2000 + {})); printf "{\"projectile\": {\"diameter\": \"0.25 in\", \"material\": \"steel\"}, \"impact\": {\"velocity\": \"%s ft/s\"}}" $v |
         curl -s -D "'"$T"'/h{}" -o /dev/null -w "%{http_code}\n" --data-binary @- "'"$URL"'/v1/jobs"' > "$T/codes"
 n429=$(grep -c '^429$' "$T/codes")
 nok=$(grep -c '^201$' "$T/codes")
-is "$((n429 + nok))" 64 "64 submissions to a one-place queue: each 201 or 429 ($nok accepted, $n429 refused)"
+is "$((n429 + nok))" 64 "64 submissions to a one-place backlog: each 201 or 429 ($nok accepted, $n429 refused)"
 check "some were refused with 429" test "$n429" -gt 0
 ra=$(grep -l '429' "$T"/h* | head -n 1)
 check "429 carries Retry-After" sh -c "grep -qi '^Retry-After: [1-9]' '$ra'"
