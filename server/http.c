@@ -17,6 +17,14 @@
  * - Handlers run on the pool threads, so none of them may block on the store's commit: a
  *   request that writes suspends its connection (MHD_suspend_connection), hands its operation
  *   to the store's writer thread, and the commit callback resumes it (MHD_ALLOW_SUSPEND_RESUME).
+ * - The connection timeout is an idle timeout: a client that sends a header line every few
+ *   seconds (slowloris) never reaches it. The header deadline is wtd's own: every connection
+ *   is registered as it opens (MHD_OPTION_NOTIFY_CONNECTION) with a deadline for its
+ *   request's headers, cleared when they are in (the handler's first call) and set again when
+ *   the request ends; a watchdog thread shuts down (shutdown(2)) the socket of a connection
+ *   past its deadline, and MHD closes it as a peer that hung up. MHD calls the CLOSED
+ *   notification before it closes the socket, and the registry's lock is held around both
+ *   the shutdown and the removal, so the watchdog never touches a socket number reused.
  * - MHD_stop_daemon does not drain: shutdown first calls MHD_quiesce_daemon (needs MHD_USE_ITC)
  *   and closes the listening socket, waits for the requests in flight, then stops.
  */
@@ -29,17 +37,33 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <pthread.h>
 #include <sys/socket.h>
 #include <time.h>
 #include <unistd.h>
 
 #include "util.h"
 
+/* An open connection of the header-deadline registry. */
+typedef struct hconn {
+    int fd;
+    double deadline; /* monotonic s; 0 while a request is being handled */
+    int cut;
+    struct hconn *prev, *next;
+} hconn;
+
 struct wtd_http {
     wtd_app *app;
     struct MHD_Daemon *d;
     atomic_int inflight;
     int quiesced;
+    double header_s;      /* 0: no header deadline */
+    pthread_mutex_t mu;   /* the registry */
+    pthread_cond_t wake;
+    hconn *conns;
+    int stopping, watchdog_started;
+    pthread_t watchdog;
+    atomic_long header_cut; /* connections closed at the header deadline */
 };
 
 enum { ST_BODY, ST_EARLY, ST_TOO_BIG, ST_SUSPENDED, ST_WRITTEN, ST_ANSWERED };
@@ -114,6 +138,71 @@ static enum wtd_method method_of(const char *m)
     return WTD_OTHER;
 }
 
+/* The header deadline of connection c: 0 clears it, else now + header_s. */
+static void set_deadline(wtd_http *h, struct MHD_Connection *c, int arm)
+{
+    if (h->header_s <= 0) return;
+    const union MHD_ConnectionInfo *ci = MHD_get_connection_info(c, MHD_CONNECTION_INFO_SOCKET_CONTEXT);
+    hconn *hc = ci ? ci->socket_context : NULL;
+    if (!hc) return;
+    pthread_mutex_lock(&h->mu);
+    hc->deadline = arm ? wtd_mono_s() + h->header_s : 0;
+    pthread_mutex_unlock(&h->mu);
+}
+
+static void on_connection(void *cls, struct MHD_Connection *c, void **socket_context,
+                          enum MHD_ConnectionNotificationCode code)
+{
+    wtd_http *h = cls;
+    if (code == MHD_CONNECTION_NOTIFY_STARTED) {
+        const union MHD_ConnectionInfo *ci = MHD_get_connection_info(c, MHD_CONNECTION_INFO_CONNECTION_FD);
+        hconn *hc = ci ? calloc(1, sizeof *hc) : NULL;
+        *socket_context = hc;
+        if (!hc) return; /* no deadline for it; the idle timeout still holds */
+        hc->fd = ci->connect_fd;
+        pthread_mutex_lock(&h->mu);
+        hc->deadline = wtd_mono_s() + h->header_s;
+        hc->next = h->conns;
+        if (h->conns) h->conns->prev = hc;
+        h->conns = hc;
+        pthread_mutex_unlock(&h->mu);
+    } else if (code == MHD_CONNECTION_NOTIFY_CLOSED) {
+        hconn *hc = *socket_context;
+        if (!hc) return;
+        pthread_mutex_lock(&h->mu);
+        if (hc->prev) hc->prev->next = hc->next;
+        else h->conns = hc->next;
+        if (hc->next) hc->next->prev = hc->prev;
+        pthread_mutex_unlock(&h->mu);
+        free(hc);
+        *socket_context = NULL;
+    }
+}
+
+/* Every 0.25 s: shuts down the connections past their header deadline. */
+static void *watchdog_main(void *arg)
+{
+    wtd_http *h = arg;
+    wtd_thread_name("wtd-http-watch");
+    pthread_mutex_lock(&h->mu);
+    while (!h->stopping) {
+        double now = wtd_mono_s();
+        for (hconn *hc = h->conns; hc; hc = hc->next) {
+            if (hc->cut || hc->deadline <= 0 || now < hc->deadline) continue;
+            hc->cut = 1;
+            shutdown(hc->fd, SHUT_RDWR);
+            atomic_fetch_add(&h->header_cut, 1);
+        }
+        struct timespec ts;
+        clock_gettime(CLOCK_REALTIME, &ts);
+        ts.tv_nsec += 250 * 1000000L;
+        if (ts.tv_nsec >= 1000000000L) ts.tv_sec++, ts.tv_nsec -= 1000000000L;
+        pthread_cond_timedwait(&h->wake, &h->mu, &ts);
+    }
+    pthread_mutex_unlock(&h->mu);
+    return NULL;
+}
+
 static enum MHD_Result on_request(void *cls, struct MHD_Connection *c, const char *url, const char *method,
                                   const char *version, const char *upload, size_t *upload_size, void **con_cls)
 {
@@ -121,6 +210,7 @@ static enum MHD_Result on_request(void *cls, struct MHD_Connection *c, const cha
     wtd_app *app = h->app;
     conn_ctx *x = *con_cls;
     if (!x) { /* headers are in */
+        set_deadline(h, c, 0);
         x = calloc(1, sizeof *x);
         if (!x) return MHD_NO;
         *con_cls = x;
@@ -193,6 +283,7 @@ static void on_completed(void *cls, struct MHD_Connection *c, void **con_cls, en
 {
     wtd_http *h = cls;
     conn_ctx *x = *con_cls;
+    set_deadline(h, c, 1); /* the next request's headers */
     if (!x) return;
     wtd_route_end(h->app, &x->req);
     free(x->resp.body);
@@ -251,6 +342,9 @@ wtd_rc wtd_http_start(wtd_app *app, const wtd_http_config *cfg, wtd_http **out, 
     wtd_http *h = calloc(1, sizeof *h);
     if (!h) return wtd_fail(e, WTD_ENOMEM, "out of memory");
     h->app = app;
+    h->header_s = cfg->header_timeout_s;
+    pthread_mutex_init(&h->mu, NULL);
+    pthread_cond_init(&h->wake, NULL);
     unsigned flags = MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_EPOLL | MHD_USE_ITC | MHD_ALLOW_SUSPEND_RESUME |
                      MHD_USE_ERROR_LOG;
     if (ss.ss_family == AF_INET6) flags |= MHD_USE_IPv6;
@@ -265,8 +359,15 @@ wtd_rc wtd_http_start(wtd_app *app, const wtd_http_config *cfg, wtd_http **out, 
                             MHD_OPTION_PER_IP_CONNECTION_LIMIT, cfg->per_ip_limit,
                             MHD_OPTION_LISTEN_BACKLOG_SIZE, 1024u,
                             MHD_OPTION_NOTIFY_COMPLETED, on_completed, h,
+                            MHD_OPTION_NOTIFY_CONNECTION, on_connection, h,
                             MHD_OPTION_END);
+    if (h->d && h->header_s > 0) {
+        if (pthread_create(&h->watchdog, NULL, watchdog_main, h) == 0) h->watchdog_started = 1;
+        else fprintf(stderr, "wtd: http: cannot start the header-deadline watchdog; only --conn-timeout holds\n");
+    }
     if (!h->d) {
+        pthread_mutex_destroy(&h->mu);
+        pthread_cond_destroy(&h->wake);
         free(h);
         return wtd_fail(e, WTD_ERROR, "cannot listen on %s (address in use, or not allowed)", cfg->listen);
     }
@@ -294,9 +395,20 @@ int wtd_http_drain(wtd_http *h, double timeout_s)
     return atomic_load(&h->inflight);
 }
 
+long wtd_http_header_cut(wtd_http *h) { return h ? atomic_load(&h->header_cut) : 0; }
+
 void wtd_http_stop(wtd_http *h)
 {
     if (!h) return;
+    if (h->watchdog_started) {
+        pthread_mutex_lock(&h->mu);
+        h->stopping = 1;
+        pthread_cond_broadcast(&h->wake);
+        pthread_mutex_unlock(&h->mu);
+        pthread_join(h->watchdog, NULL);
+    }
     MHD_stop_daemon(h->d);
+    pthread_mutex_destroy(&h->mu);
+    pthread_cond_destroy(&h->wake);
     free(h);
 }

@@ -12,6 +12,8 @@ typedef struct wtd_http_config {
     const char *listen;          /* "HOST:PORT"; HOST an address or a name, [v6] in brackets */
     int threads;                 /* connection-handling threads (thread pool) */
     unsigned conn_timeout_s;     /* idle connection timeout */
+    unsigned header_timeout_s;   /* a request's headers must be complete this long after the
+                                  * connection opened or its previous request ended (0: none) */
     unsigned conn_limit;         /* simultaneous connections */
     unsigned per_ip_limit;       /* simultaneous connections from one address */
 } wtd_http_config;
@@ -24,6 +26,8 @@ void wtd_http_quiesce(wtd_http *h);
 int wtd_http_inflight(wtd_http *h);
 /* Waits until no request is in flight or timeout_s passed; returns the number left. */
 int wtd_http_drain(wtd_http *h, double timeout_s);
+/* Connections closed because their request's headers were not in by the header deadline. */
+long wtd_http_header_cut(wtd_http *h);
 /* Closes every connection and frees h. NULL is fine. */
 void wtd_http_stop(wtd_http *h);
 

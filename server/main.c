@@ -104,6 +104,7 @@ int main(int argc, char **argv)
     app.token = cfg.token[0] ? cfg.token : NULL;
     app.list_max = cfg.list_max;
     wtd_http_config hc = {.listen = cfg.listen, .threads = cfg.http_threads, .conn_timeout_s = cfg.conn_timeout_s,
+                          .header_timeout_s = cfg.header_timeout_s,
                           .conn_limit = cfg.conn_limit, .per_ip_limit = cfg.per_ip_limit};
     wtd_http *http = NULL;
     if (wtd_http_start(&app, &hc, &http, &err) != WTD_OK) {

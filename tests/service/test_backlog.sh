@@ -40,7 +40,10 @@ stop_wtd
 is "$(store_sql "$DB" "SELECT count(*) FROM jobs")" $((C * N)) "$((C * N)) jobs stored"
 is "$(store_sql "$DB" "SELECT count(*) FROM jobs WHERE status = 'succeeded'")" $((C * N)) "every job succeeded"
 is "$(store_sql "$DB" "SELECT count(*) FROM results")" $((C * N)) "one result each"
-is "$(store_sql "$DB" "SELECT count(*) FROM jobs WHERE attempts <> 1")" 0 "each solved once (attempts = 1)"
+# (a shared store's node hands its claimed jobs back at SIGTERM: their next claim is attempt 2)
+if [ "$WT_STORE" != postgresql ]; then
+    is "$(store_sql "$DB" "SELECT count(*) FROM jobs WHERE attempts <> 1")" 0 "each solved once (attempts = 1)"
+fi
 
 # over the backlog: one worker on stress-wave cases (tenths of a second each), a backlog of 20
 start_wtd "$T/full.db" --workers 1 --queue-max 4 --backlog-max 20 || { not_ok "wtd starts with --backlog-max 20"; exit 1; }

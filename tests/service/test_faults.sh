@@ -8,7 +8,8 @@
 #   store stays consistent (integrity_check), writes succeed again once space returns, and
 #   the jobs whose results could not be written meanwhile are solved again.
 # - Slow clients (slowloris: connections that send a header line now and then, and idle ones):
-#   the idle ones are cut off at --conn-timeout, and other clients are served meanwhile.
+#   the idle ones are cut off at --conn-timeout, the trickling ones at --header-timeout (a
+#   total deadline for a request's headers), and other clients are served meanwhile.
 . tests/service/lib.sh
 
 now_ms() { date +%s%3N; }
@@ -79,7 +80,7 @@ else
 fi
 
 # slowloris: 40 connections trickling header lines, 40 idle ones, a normal client meanwhile
-start_wtd "$T/slow.db" --workers 1 --conn-timeout 2 || { not_ok "wtd starts"; exit 1; }
+start_wtd "$T/slow.db" --workers 1 --conn-timeout 2 --header-timeout 3 || { not_ok "wtd starts"; exit 1; }
 python3 - "$PORT" > "$T/slow.out" 2>&1 <<'EOF' &
 import socket, sys, time
 port = int(sys.argv[1])
@@ -102,6 +103,7 @@ while time.time() < end:
         except OSError: pass
     time.sleep(1)
 print("idle_closed", sum(closed(s) for s in idle))
+print("trickle_closed", sum(closed(s) for s in trickle))
 EOF
 slow=$!
 sleep 1
@@ -116,4 +118,5 @@ done
 check "other clients are served while 80 slow connections are open (slowest of 10: $worst ms)" test "$worst" -lt 1000
 wait $slow
 is "$(awk '/^idle_closed/ { print $2 }' "$T/slow.out")" 40 "the 40 idle connections are cut off at --conn-timeout 2"
+is "$(awk '/^trickle_closed/ { print $2 }' "$T/slow.out")" 40 "the 40 trickling connections are cut off at --header-timeout 3"
 done_testing
