@@ -35,6 +35,7 @@
 
 #include "embed.h"
 #include "util.h"
+#include "wqueue.h"
 
 enum { MIGRATION_LOCK = 7367001 };
 
@@ -51,11 +52,9 @@ typedef struct pg_store {
     PGconn *w;          /* the writer's connection (writer thread, or open) */
     pthread_t writer, listener;
     int writer_started, listener_started;
-    pthread_mutex_t mu; /* the queue, the counters, the listener callbacks */
-    pthread_cond_t have_work, room;
-    wtd_op *head, *tail;
-    int pending, stopping, writable, version;
-    long commits, ops, fenced, expired, reconnects;
+    wtd_wqueue q;       /* the write queue; its mutex also guards the counters and the listener */
+    int version;
+    long fenced, expired, reconnects;
     double apply_s, commit_s;
     int64_t start_id;   /* writer thread only */
     int notify_work;    /* writer thread: the open transaction added accepted work */
@@ -94,9 +93,9 @@ static int reconnect(pg_store *s, PGconn **c)
     if (*c && PQstatus(*c) == CONNECTION_OK) return 1;
     if (*c) PQreset(*c);
     if (!*c || PQstatus(*c) != CONNECTION_OK) return 0;
-    pthread_mutex_lock(&s->mu);
+    pthread_mutex_lock(&s->q.mu);
     s->reconnects++;
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
     fprintf(stderr, "wtd: store: reconnected to PostgreSQL\n");
     return 1;
 }
@@ -384,9 +383,9 @@ static int unchanged(pg_store *s, wtd_op *op, int64_t job_id, int attempt, wtd_s
             wtd_fail(&op->err, WTD_FENCED, "job %lld is %s under the lease of %s attempt %lld, not %s attempt %d",
                      (long long)job_id, wtd_state_name(*found), PQgetisnull(r, 0, 1) ? "nobody" : PQgetvalue(r, 0, 1),
                      col_ll(r, 0, 2), s->cfg.node, attempt);
-            pthread_mutex_lock(&s->mu);
+            pthread_mutex_lock(&s->q.mu);
             s->fenced++;
-            pthread_mutex_unlock(&s->mu);
+            pthread_mutex_unlock(&s->q.mu);
         }
     }
     PQclear(r);
@@ -549,22 +548,6 @@ static int apply(pg_store *s, wtd_op *op, wtd_err *e)
 
 /* ---- the writer thread ---- */
 
-static wtd_op *take_batch(pg_store *s)
-{
-    pthread_mutex_lock(&s->mu);
-    while (!s->head && !s->stopping) pthread_cond_wait(&s->have_work, &s->mu);
-    wtd_op *batch = s->head, *last = s->head;
-    if (batch) {
-        int n = 1;
-        while (last->next && n < s->cfg.batch_max) last = last->next, n++;
-        s->head = last->next;
-        if (!s->head) s->tail = NULL;
-        last->next = NULL;
-    }
-    pthread_mutex_unlock(&s->mu);
-    return batch;
-}
-
 /* One transaction for the group; 0, or -1 with the cause in *e (rolled back). */
 static int run_batch(pg_store *s, wtd_op *batch, wtd_err *e)
 {
@@ -581,10 +564,10 @@ static int run_batch(pg_store *s, wtd_op *batch, wtd_err *e)
     double t1 = wtd_mono_s();
     if (!failed && run(s->w, "COMMIT", 0, NULL, NULL, e) != WTD_OK) failed = 1;
     double t2 = wtd_mono_s();
-    pthread_mutex_lock(&s->mu);
+    pthread_mutex_lock(&s->q.mu);
     s->apply_s += t1 - t0;
     s->commit_s += t2 - t1;
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
     if (!failed) return 0;
     if (PQstatus(s->w) == CONNECTION_OK) PQclear(PQexec(s->w, "ROLLBACK"));
     else e->rc = WTD_EUNAVAILABLE;
@@ -592,55 +575,21 @@ static int run_batch(pg_store *s, wtd_op *batch, wtd_err *e)
     return -1;
 }
 
-static void complete_all(pg_store *s, wtd_op *list, const wtd_err *failure)
-{
-    int n = 0;
-    for (wtd_op *op = list; op; op = op->next) n++;
-    while (list) {
-        wtd_op *next = list->next;
-        if (failure) list->err = *failure;
-        else if (list->err.rc == WTD_FENCED) fprintf(stderr, "wtd: store: refused: %s\n", list->err.msg);
-        wtd_op_done_fn done = list->done;
-        if (done) done(list); /* may free list */
-        list = next;
-    }
-    pthread_mutex_lock(&s->mu);
-    s->commits++;
-    s->ops += n;
-    s->pending -= n;
-    s->writable = !failure;
-    pthread_cond_broadcast(&s->room);
-    pthread_mutex_unlock(&s->mu);
-}
-
 static void *writer_main(void *arg)
 {
     pg_store *s = arg;
     wtd_thread_name("wtd-pg-writer");
     wtd_op *batch;
-    while ((batch = take_batch(s))) {
+    while ((batch = wtd_wqueue_take(&s->q))) {
         wtd_err e;
         wtd_err_clear(&e);
         int failed = run_batch(s, batch, &e);
-        complete_all(s, batch, failed ? &e : NULL);
+        wtd_wqueue_complete(&s->q, batch, failed ? &e : NULL);
     }
     return NULL;
 }
 
-static void pg_post(wtd_store *base, wtd_op *op)
-{
-    pg_store *s = (pg_store *)base;
-    op->next = NULL;
-    wtd_err_clear(&op->err);
-    pthread_mutex_lock(&s->mu);
-    while (s->pending >= s->cfg.pending_max && !s->stopping) pthread_cond_wait(&s->room, &s->mu);
-    if (s->tail) s->tail->next = op;
-    else s->head = op;
-    s->tail = op;
-    s->pending++;
-    pthread_cond_signal(&s->have_work);
-    pthread_mutex_unlock(&s->mu);
-}
+static void pg_post(wtd_store *base, wtd_op *op) { wtd_wqueue_post(&((pg_store *)base)->q, op); }
 
 static void pg_submit(wtd_store *s, wtd_submit_op *op) { pg_post(s, &op->op); }
 static void pg_claim(wtd_store *s, wtd_claim_op *op) { pg_post(s, &op->op); }
@@ -672,9 +621,9 @@ static long sweep(pg_store *s, PGconn *c)
     PQclear(r);
     if (n > 0) {
         PQclear(PQexec(c, "NOTIFY wtd_work"));
-        pthread_mutex_lock(&s->mu);
+        pthread_mutex_lock(&s->q.mu);
         s->expired += n;
-        pthread_mutex_unlock(&s->mu);
+        pthread_mutex_unlock(&s->q.mu);
         fprintf(stderr, "wtd: store: %ld expired leases returned to accepted\n", n);
     }
     return n;
@@ -710,10 +659,10 @@ static void *listener_main(void *arg)
     PGconn *c = connect_to(s, &e);
     int listening = c && listen_on(c);
     double next_sweep = 0, next_poll = 0;
-    pthread_mutex_lock(&s->mu);
-    while (!s->stopping) {
+    pthread_mutex_lock(&s->q.mu);
+    while (!s->q.stopping) {
         wtd_store_listener l = s->lis;
-        pthread_mutex_unlock(&s->mu);
+        pthread_mutex_unlock(&s->q.mu);
         double now = wtd_mono_s();
         int work = 0;
         if (!listening) { /* lost, or never up: try again every half second */
@@ -738,9 +687,9 @@ static void *listener_main(void *arg)
             next_poll = now + 1.0;
         }
         if (work && l.wake) l.wake(l.user);
-        pthread_mutex_lock(&s->mu);
+        pthread_mutex_lock(&s->q.mu);
     }
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
     PQfinish(c);
     return NULL;
 }
@@ -748,9 +697,9 @@ static void *listener_main(void *arg)
 static void pg_set_listener(wtd_store *base, const wtd_store_listener *l)
 {
     pg_store *s = (pg_store *)base;
-    pthread_mutex_lock(&s->mu);
+    pthread_mutex_lock(&s->q.mu);
     s->lis = *l;
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
 }
 
 /* ---- open, recover, close ---- */
@@ -782,10 +731,7 @@ static wtd_rc pg_open(const wtd_store_config *cfg, wtd_store **out, wtd_err *e)
     const char *p = cfg->path;
     snprintf(s->conninfo, sizeof s->conninfo, "%s", !strcmp(p, "postgresql:") || !strcmp(p, "postgres:") ? "" : p);
     num(s->lease_ms, (long long)(cfg->lease_s * 1000 + 0.5));
-    s->writable = 1;
-    pthread_mutex_init(&s->mu, NULL);
-    pthread_cond_init(&s->have_work, NULL);
-    pthread_cond_init(&s->room, NULL);
+    wtd_wqueue_init(&s->q, s->cfg.batch_max, s->cfg.pending_max);
     pthread_mutex_init(&s->rmu, NULL);
     pthread_cond_init(&s->rfree, NULL);
     wtd_rc rc = (s->w = connect_to(s, e)) ? migrate(s->w, &s->version, e) : (e ? e->rc : WTD_EUNAVAILABLE);
@@ -814,14 +760,14 @@ static wtd_rc pg_recover(wtd_store *base, long *requeued, wtd_err *e)
     pg_store *s = (pg_store *)base;
     PGresult *r;
     const char *p[1] = {s->cfg.node};
-    pthread_mutex_lock(&s->mu); /* the writer is idle: nothing was posted yet */
+    pthread_mutex_lock(&s->q.mu); /* the writer is idle: nothing was posted yet */
     wtd_rc rc = run(s->w, "WITH back AS (UPDATE jobs SET status = 'accepted', progress = 0, started_ms = NULL, "
                           "message = 'requeued at start: the previous run of its node stopped while it ran', "
                           "updated_ms = wtd_now_ms(), lease_owner = NULL, lease_expires_ms = NULL "
                           "WHERE status = 'running' AND (lease_owner = $1 OR lease_expires_ms < wtd_now_ms()) "
                           "RETURNING id) SELECT count(*) FROM back",
                     1, p, &r, e);
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
     if (rc != WTD_OK) return rc;
     *requeued = (long)col_ll(r, 0, 0);
     PQclear(r);
@@ -831,11 +777,7 @@ static wtd_rc pg_recover(wtd_store *base, long *requeued, wtd_err *e)
 static void pg_close(wtd_store *base)
 {
     pg_store *s = (pg_store *)base;
-    pthread_mutex_lock(&s->mu);
-    s->stopping = 1;
-    pthread_cond_broadcast(&s->have_work);
-    pthread_cond_broadcast(&s->room);
-    pthread_mutex_unlock(&s->mu);
+    wtd_wqueue_stop(&s->q);
     if (s->writer_started) pthread_join(s->writer, NULL);
     if (s->listener_started) pthread_join(s->listener, NULL);
     PQfinish(s->w);
@@ -845,9 +787,7 @@ static void pg_close(wtd_store *base)
         PQfinish(r->c);
         free(r);
     }
-    pthread_mutex_destroy(&s->mu);
-    pthread_cond_destroy(&s->have_work);
-    pthread_cond_destroy(&s->room);
+    wtd_wqueue_destroy(&s->q);
     pthread_mutex_destroy(&s->rmu);
     pthread_cond_destroy(&s->rfree);
     free(s);
@@ -858,18 +798,18 @@ static void pg_stats(wtd_store *base, wtd_store_stats *out)
     pg_store *s = (pg_store *)base;
     memset(out, 0, sizeof *out);
     out->backend = "postgresql";
-    pthread_mutex_lock(&s->mu);
+    pthread_mutex_lock(&s->q.mu);
     out->version = s->version;
-    out->writable = s->writable;
-    out->pending = s->pending;
-    out->transactions = s->commits;
-    out->ops = s->ops;
+    out->writable = s->q.writable;
+    out->pending = s->q.pending;
+    out->transactions = s->q.commits;
+    out->ops = s->q.ops;
     out->apply_s = s->apply_s;
     out->commit_s = s->commit_s;
     out->fenced = s->fenced;
     out->expired = s->expired;
     out->reconnects = s->reconnects;
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
 }
 
 /* ---- reads ---- */
@@ -1029,6 +969,19 @@ static wtd_rc pg_get_artifact(wtd_store *base, int64_t id, const char *name, cha
     return rc;
 }
 
+/* The jobs of a listing's result r, in order, to cb until it says stop (*n: rows walked); clears r. */
+static wtd_rc walk_jobs(PGresult *r, wtd_job_fn cb, void *user, int *n)
+{
+    wtd_job j;
+    for (int i = 0; i < PQntuples(r); i++) {
+        row_to_job(r, i, &j);
+        ++*n;
+        if (cb(user, &j)) break;
+    }
+    PQclear(r);
+    return WTD_OK;
+}
+
 static wtd_rc pg_list(wtd_store *base, const wtd_state *status, int64_t after, int limit, wtd_job_fn cb, void *user,
                       int *n, wtd_err *e)
 {
@@ -1040,15 +993,7 @@ static wtd_rc pg_list(wtd_store *base, const wtd_state *status, int64_t after, i
                       status ? "SELECT " JOB_COLS " FROM jobs WHERE status = $3 AND id > $1 ORDER BY id LIMIT $2"
                              : "SELECT " JOB_COLS " FROM jobs WHERE id > $1 ORDER BY id LIMIT $2",
                       status ? 3 : 2, p, 0, &r, e);
-    if (rc != WTD_OK) return rc;
-    wtd_job j;
-    for (int i = 0; i < PQntuples(r); i++) {
-        row_to_job(r, i, &j);
-        ++*n;
-        if (cb(user, &j)) break;
-    }
-    PQclear(r);
-    return WTD_OK;
+    return rc == WTD_OK ? walk_jobs(r, cb, user, n) : rc;
 }
 
 static wtd_rc pg_counts(wtd_store *base, long counts[WTD_STATE_COUNT], wtd_err *e)
@@ -1158,15 +1103,7 @@ static wtd_rc pg_study_jobs(wtd_store *base, int64_t id, int64_t after, int limi
     *n = 0;
     wtd_rc rc = query((pg_store *)base, "SELECT " JOB_COLS " FROM jobs WHERE study_id = $3 AND id > $1 "
                                         "ORDER BY id LIMIT $2", 3, p, 0, &r, e);
-    if (rc != WTD_OK) return rc;
-    wtd_job j;
-    for (int i = 0; i < PQntuples(r); i++) {
-        row_to_job(r, i, &j);
-        ++*n;
-        if (cb(user, &j)) break;
-    }
-    PQclear(r);
-    return WTD_OK;
+    return rc == WTD_OK ? walk_jobs(r, cb, user, n) : rc;
 }
 
 static const wtd_store_ops pg_ops = {

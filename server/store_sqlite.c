@@ -33,6 +33,7 @@
 
 #include "embed.h"
 #include "util.h"
+#include "wqueue.h"
 
 /* ---- statements ---- */
 
@@ -152,11 +153,7 @@ typedef struct sq_store {
     int version;
     pthread_t writer;
     pthread_mutex_t wmu; /* the writer connection w: the writer thread, or recover */
-    pthread_mutex_t mu;  /* the queue, the counters and the checkpointer's flags */
-    pthread_cond_t have_work, room;
-    wtd_op *head, *tail;
-    int pending, stopping, writable;
-    long commits, ops;
+    wtd_wqueue q;        /* the write queue; its mutex also guards the counters and the checkpointer's flags */
     double apply_s, commit_s; /* writer time in the statements and in COMMIT (with its fsync) */
     int64_t start_id; /* row of server_starts recorded by this process, 0 for none */
     /* reader pool */
@@ -281,10 +278,10 @@ static int wal_hook(void *arg, sqlite3 *db, const char *name, int frames)
     if (frames < s->ckpt_mark) s->ckpt_mark = 0; /* the WAL was restarted */
     if (frames - s->ckpt_mark >= CKPT_FRAMES) {
         s->ckpt_mark = frames;
-        pthread_mutex_lock(&s->mu);
+        pthread_mutex_lock(&s->q.mu);
         s->ckpt_wanted = 1;
         pthread_cond_signal(&s->ckpt_cv);
-        pthread_mutex_unlock(&s->mu);
+        pthread_mutex_unlock(&s->q.mu);
     }
     return SQLITE_OK;
 }
@@ -294,27 +291,27 @@ static void *ckpt_main(void *arg)
 {
     sq_store *s = arg;
     wtd_thread_name("wtd-checkpoint");
-    pthread_mutex_lock(&s->mu);
-    while (!s->stopping) {
+    pthread_mutex_lock(&s->q.mu);
+    while (!s->q.stopping) {
         if (!s->ckpt_wanted) {
             struct timespec ts;
             clock_gettime(CLOCK_REALTIME, &ts);
             ts.tv_sec += 1;
-            pthread_cond_timedwait(&s->ckpt_cv, &s->mu, &ts);
-            if (s->stopping) break;
+            pthread_cond_timedwait(&s->ckpt_cv, &s->q.mu, &ts);
+            if (s->q.stopping) break;
         }
         s->ckpt_wanted = 0;
         s->ckpt_running = 1;
-        pthread_mutex_unlock(&s->mu);
+        pthread_mutex_unlock(&s->q.mu);
         int log = 0, done = 0;
         int rc = sqlite3_wal_checkpoint_v2(s->ck, NULL, SQLITE_CHECKPOINT_PASSIVE, &log, &done);
         if (rc != SQLITE_OK && rc != SQLITE_BUSY)
             fprintf(stderr, "wtd: store: checkpoint failed: %s\n", sqlite3_errmsg(s->ck));
-        pthread_mutex_lock(&s->mu);
+        pthread_mutex_lock(&s->q.mu);
         s->ckpt_running = 0;
         s->checkpoints++;
     }
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
     return NULL;
 }
 
@@ -425,11 +422,8 @@ static wtd_rc sq_open(const wtd_store_config *cfg, wtd_store **out, wtd_err *e)
     if (s->cfg.readers < 1) s->cfg.readers = 1;
     if (s->cfg.batch_max < 1) s->cfg.batch_max = 1;
     if (s->cfg.pending_max < 1) s->cfg.pending_max = 1;
-    s->writable = 1;
-    pthread_mutex_init(&s->mu, NULL);
+    wtd_wqueue_init(&s->q, s->cfg.batch_max, s->cfg.pending_max);
     pthread_mutex_init(&s->wmu, NULL);
-    pthread_cond_init(&s->have_work, NULL);
-    pthread_cond_init(&s->room, NULL);
     pthread_cond_init(&s->ckpt_cv, NULL);
     pthread_mutex_init(&s->rmu, NULL);
     pthread_cond_init(&s->rfree, NULL);
@@ -468,18 +462,15 @@ static wtd_rc sq_recover(wtd_store *base, long *requeued, wtd_err *e)
 static void sq_close(wtd_store *base)
 {
     sq_store *s = (sq_store *)base;
-    pthread_mutex_lock(&s->mu);
-    s->stopping = 1;
-    pthread_cond_broadcast(&s->have_work);
+    wtd_wqueue_stop(&s->q);
+    pthread_mutex_lock(&s->q.mu);
     pthread_cond_broadcast(&s->ckpt_cv);
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
     if (s->writer_started) pthread_join(s->writer, NULL);
     if (s->ckpt_started) pthread_join(s->ckpt, NULL);
     close_connections(s);
-    pthread_mutex_destroy(&s->mu);
+    wtd_wqueue_destroy(&s->q);
     pthread_mutex_destroy(&s->wmu);
-    pthread_cond_destroy(&s->have_work);
-    pthread_cond_destroy(&s->room);
     pthread_cond_destroy(&s->ckpt_cv);
     pthread_mutex_destroy(&s->rmu);
     pthread_cond_destroy(&s->rfree);
@@ -491,16 +482,16 @@ static void sq_stats(wtd_store *base, wtd_store_stats *out)
     sq_store *s = (sq_store *)base;
     memset(out, 0, sizeof *out);
     out->backend = "sqlite";
-    pthread_mutex_lock(&s->mu);
+    pthread_mutex_lock(&s->q.mu);
     out->version = s->version;
-    out->writable = s->writable;
-    out->pending = s->pending;
-    out->transactions = s->commits;
-    out->ops = s->ops;
+    out->writable = s->q.writable;
+    out->pending = s->q.pending;
+    out->transactions = s->q.commits;
+    out->ops = s->q.ops;
     out->apply_s = s->apply_s;
     out->commit_s = s->commit_s;
     out->checkpoints = s->checkpoints;
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
 }
 
 /* ---- the writer ---- */
@@ -831,46 +822,6 @@ static int apply(sq_store *s, wtd_op *op)
     return 0;
 }
 
-/* Completes a group: a failed one fails each of its operations with the cause e. */
-static void complete_all(sq_store *s, wtd_op *list, const wtd_err *failure)
-{
-    int n = 0;
-    for (wtd_op *op = list; op; op = op->next) n++;
-    pthread_mutex_lock(&s->mu);
-    s->commits++;
-    s->ops += n;
-    pthread_mutex_unlock(&s->mu);
-    while (list) {
-        wtd_op *next = list->next;
-        if (failure) list->err = *failure;
-        wtd_op_done_fn done = list->done;
-        if (done) done(list); /* may free list */
-        list = next;
-    }
-    pthread_mutex_lock(&s->mu);
-    s->pending -= n;
-    s->writable = !failure;
-    pthread_cond_broadcast(&s->room);
-    pthread_mutex_unlock(&s->mu);
-}
-
-/* Takes up to batch_max queued operations; NULL once stopping with nothing left. */
-static wtd_op *take_batch(sq_store *s)
-{
-    pthread_mutex_lock(&s->mu);
-    while (!s->head && !s->stopping) pthread_cond_wait(&s->have_work, &s->mu);
-    wtd_op *batch = s->head, *last = s->head;
-    if (batch) {
-        int n = 1;
-        while (last->next && n < s->cfg.batch_max) last = last->next, n++;
-        s->head = last->next;
-        if (!s->head) s->tail = NULL;
-        last->next = NULL;
-    }
-    pthread_mutex_unlock(&s->mu);
-    return batch;
-}
-
 /* Runs a group in one transaction; 0, or -1 with the cause in *e (rolled back). */
 static int run_batch(sq_store *s, wtd_op *batch, wtd_err *e)
 {
@@ -881,10 +832,10 @@ static int run_batch(sq_store *s, wtd_op *batch, wtd_err *e)
     double t1 = wtd_mono_s();
     if (!failed && run_stmt(s->ws[W_COMMIT]) != SQLITE_DONE) failed = 1;
     double t2 = wtd_mono_s();
-    pthread_mutex_lock(&s->mu);
+    pthread_mutex_lock(&s->q.mu);
     s->apply_s += t1 - t0;
     s->commit_s += t2 - t1;
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
     if (!failed) return 0;
     fail(e, s->w, "store transaction");
     if (!sqlite3_get_autocommit(s->w)) run_stmt(s->ws[W_ROLLBACK]);
@@ -898,9 +849,9 @@ static int run_batch(sq_store *s, wtd_op *batch, wtd_err *e)
 static void restart_wal(sq_store *s)
 {
     if (s->wal_frames < RESTART_FRAMES) return;
-    pthread_mutex_lock(&s->mu);
+    pthread_mutex_lock(&s->q.mu);
     int busy = s->ckpt_running;
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
     if (busy) return;
     sqlite3_wal_checkpoint_v2(s->w, NULL, SQLITE_CHECKPOINT_PASSIVE, NULL, NULL);
     s->wal_frames = 0;
@@ -911,31 +862,18 @@ static void *writer_main(void *arg)
     sq_store *s = arg;
     wtd_thread_name("wtd-writer");
     wtd_op *batch;
-    while ((batch = take_batch(s))) {
+    while ((batch = wtd_wqueue_take(&s->q))) {
         wtd_err e;
         pthread_mutex_lock(&s->wmu);
         int failed = run_batch(s, batch, &e);
         restart_wal(s);
         pthread_mutex_unlock(&s->wmu);
-        complete_all(s, batch, failed ? &e : NULL);
+        wtd_wqueue_complete(&s->q, batch, failed ? &e : NULL);
     }
     return NULL;
 }
 
-static void sq_post(wtd_store *base, wtd_op *op)
-{
-    sq_store *s = (sq_store *)base;
-    op->next = NULL;
-    wtd_err_clear(&op->err);
-    pthread_mutex_lock(&s->mu);
-    while (s->pending >= s->cfg.pending_max && !s->stopping) pthread_cond_wait(&s->room, &s->mu);
-    if (s->tail) s->tail->next = op;
-    else s->head = op;
-    s->tail = op;
-    s->pending++;
-    pthread_cond_signal(&s->have_work);
-    pthread_mutex_unlock(&s->mu);
-}
+static void sq_post(wtd_store *base, wtd_op *op) { wtd_wqueue_post(&((sq_store *)base)->q, op); }
 
 static void sq_submit(wtd_store *s, wtd_submit_op *op) { sq_post(s, &op->op); }
 static void sq_claim(wtd_store *s, wtd_claim_op *op) { sq_post(s, &op->op); }
@@ -1097,15 +1035,10 @@ static wtd_rc sq_get_artifact(wtd_store *base, int64_t id, const char *name, cha
     return res;
 }
 
-static wtd_rc sq_list(wtd_store *base, const wtd_state *status, int64_t after, int limit, wtd_job_fn cb, void *user,
-                      int *n, wtd_err *e)
+/* Steps the reader's listing statement st, each job to cb until it says stop (*n: rows
+ * walked), and returns the reader (reader_put). */
+static wtd_rc walk_jobs(sq_store *s, reader *r, sqlite3_stmt *st, wtd_job_fn cb, void *user, int *n, wtd_err *e)
 {
-    sq_store *s = (sq_store *)base;
-    reader *r = reader_get(s);
-    sqlite3_stmt *st = r->st[status ? R_LIST_STATUS : R_LIST];
-    sqlite3_bind_int64(st, 1, after);
-    sqlite3_bind_int(st, 2, limit);
-    if (status) sqlite3_bind_text(st, 3, wtd_state_name(*status), -1, SQLITE_STATIC);
     int rc;
     wtd_job j;
     *n = 0;
@@ -1118,6 +1051,18 @@ static wtd_rc sq_list(wtd_store *base, const wtd_state *status, int64_t after, i
         }
     }
     return reader_put(s, r, st, rc, 0, e);
+}
+
+static wtd_rc sq_list(wtd_store *base, const wtd_state *status, int64_t after, int limit, wtd_job_fn cb, void *user,
+                      int *n, wtd_err *e)
+{
+    sq_store *s = (sq_store *)base;
+    reader *r = reader_get(s);
+    sqlite3_stmt *st = r->st[status ? R_LIST_STATUS : R_LIST];
+    sqlite3_bind_int64(st, 1, after);
+    sqlite3_bind_int(st, 2, limit);
+    if (status) sqlite3_bind_text(st, 3, wtd_state_name(*status), -1, SQLITE_STATIC);
+    return walk_jobs(s, r, st, cb, user, n, e);
 }
 
 static wtd_rc sq_counts(wtd_store *base, long counts[WTD_STATE_COUNT], wtd_err *e)
@@ -1233,18 +1178,7 @@ static wtd_rc sq_study_jobs(wtd_store *base, int64_t id, int64_t after, int limi
     sqlite3_bind_int64(st, 1, after);
     sqlite3_bind_int(st, 2, limit);
     sqlite3_bind_int64(st, 3, id);
-    int rc;
-    wtd_job j;
-    *n = 0;
-    while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
-        row_to_job(st, &j);
-        ++*n;
-        if (cb(user, &j)) {
-            rc = SQLITE_DONE;
-            break;
-        }
-    }
-    return reader_put(s, r, st, rc, 0, e);
+    return walk_jobs(s, r, st, cb, user, n, e);
 }
 
 const wtd_store_ops wtd_store_sqlite = {
