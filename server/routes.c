@@ -789,9 +789,11 @@ static void store_metrics(wtd_app *app, wtd_buf *b)
                       "# TYPE wtd_store_fenced_total counter\nwtd_store_fenced_total %ld\n"
                       "# HELP wtd_store_leases_expired_total Leases returned to accepted by the sweeper.\n"
                       "# TYPE wtd_store_leases_expired_total counter\nwtd_store_leases_expired_total %ld\n"
+                      "# HELP wtd_store_leases_released_total Leases of nodes gone (no session) returned to accepted.\n"
+                      "# TYPE wtd_store_leases_released_total counter\nwtd_store_leases_released_total %ld\n"
                       "# HELP wtd_store_reconnects_total Store connections re-established after a loss.\n"
                       "# TYPE wtd_store_reconnects_total counter\nwtd_store_reconnects_total %ld\n",
-                   st.fenced, st.expired, st.reconnects);
+                   st.fenced, st.expired, st.released, st.reconnects);
 }
 
 static void metrics(wtd_app *app, wtd_resp *resp)

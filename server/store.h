@@ -178,6 +178,7 @@ typedef struct wtd_store_stats {
     long checkpoints;        /* SQLite: WAL checkpoints */
     long fenced;             /* writes refused because their lease was gone */
     long expired;            /* leases returned to 'accepted' by the sweeper */
+    long released;           /* leases of nodes gone (no session) returned by the sweeper */
     long reconnects;         /* connections re-established after a loss */
 } wtd_store_stats;
 

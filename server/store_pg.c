@@ -11,7 +11,12 @@
  * - Fencing: progress, finish and requeue of a claimed job name owner and attempt and apply
  *   only while both still hold; otherwise they are refused with WTD_FENCED, counted and
  *   logged, so a node paused past its lease cannot overwrite the run that replaced it.
- * - The sweeper (the listener thread, every sweep_s) returns expired leases to 'accepted'.
+ * - The sweeper (the listener thread, every sweep_s) returns expired leases to 'accepted', and
+ *   at once the leases of a node that is gone: each node's writer session holds an advisory
+ *   lock named after the node (NODE_LOCK), and an owner with no such lock in pg_locks has no
+ *   session any more. After a connection loss every node needs a moment to reconnect and take
+ *   its lock again, so this rule applies only once the sweeper's own connection has been up
+ *   2 heartbeats + 1 s (a live node with leases writes a heartbeat within that time).
  * - LISTEN/NOTIFY: a transaction that adds accepted work sends one NOTIFY wtd_work (the
  *   server folds identical notifications of a transaction into one: the debounce), a cancel of
  *   a running job sends NOTIFY wtd_cancel with its id; the listener thread passes them to the
@@ -37,7 +42,12 @@
 #include "util.h"
 #include "wqueue.h"
 
-enum { MIGRATION_LOCK = 7367001 };
+/* Advisory lock keys: the migrations (one key), and a node's liveness (NODE_LOCK, hashtext of
+ * its name): the writer's session holds the node's lock while it is connected, so a node whose
+ * session is gone (killed, its machine down) holds none, and the sweeper returns its leases at
+ * once instead of after their expiry (a node restarted under a new name leaves the old name's
+ * leases to this). */
+enum { MIGRATION_LOCK = 7367001, NODE_LOCK = 7367002 };
 
 typedef struct rconn {
     PGconn *c;
@@ -57,6 +67,7 @@ typedef struct pg_store {
     long fenced, expired, reconnects;
     double apply_s, commit_s;
     int64_t start_id;   /* writer thread only */
+    long released;      /* leases of nodes gone, returned by the sweeper */
     int notify_work;    /* writer thread: the open transaction added accepted work */
     wtd_store_listener lis;
     pthread_mutex_t rmu;
@@ -114,6 +125,26 @@ static wtd_rc run(PGconn *c, const char *sql, int n, const char *const *params, 
     if (res) *res = r;
     else PQclear(r);
     return WTD_OK;
+}
+
+/* Takes this node's liveness lock on connection c (the writer's, at open and after each
+ * reconnect). A second live session holding it means another process runs under this
+ * --node name: logged, and the leases of either are then only returned at expiry. */
+static void lock_node(pg_store *s, PGconn *c)
+{
+    char key[24];
+    snprintf(key, sizeof key, "%d", (int)NODE_LOCK);
+    const char *p[2] = {key, s->cfg.node};
+    PGresult *r;
+    wtd_err e;
+    if (run(c, "SELECT pg_try_advisory_lock($1::int, hashtext($2))", 2, p, &r, &e) != WTD_OK) {
+        fprintf(stderr, "wtd: store: cannot take the lock of node %s: %s\n", s->cfg.node, e.msg);
+        return;
+    }
+    if (strcmp(PQgetvalue(r, 0, 0), "t") != 0)
+        fprintf(stderr, "wtd: store: another live session holds node name %s: give each node its own --node\n",
+                s->cfg.node);
+    PQclear(r);
 }
 
 /* Decimal text of v in buf (24 bytes), for a parameter. */
@@ -551,10 +582,12 @@ static int apply(pg_store *s, wtd_op *op, wtd_err *e)
 /* One transaction for the group; 0, or -1 with the cause in *e (rolled back). */
 static int run_batch(pg_store *s, wtd_op *batch, wtd_err *e)
 {
+    int was_up = s->w && PQstatus(s->w) == CONNECTION_OK;
     if (!reconnect(s, &s->w)) {
         conn_fail(e, s->w, "PostgreSQL is not reachable");
         return -1;
     }
+    if (!was_up) lock_node(s, s->w); /* a new session: the old one's lock went with it */
     double t0 = wtd_mono_s();
     s->notify_work = 0;
     int failed = run(s->w, "BEGIN", 0, NULL, NULL, e) != WTD_OK;
@@ -604,27 +637,39 @@ static void pg_study_write(wtd_store *s, wtd_op *op) { pg_post(s, op); }
 
 /* ---- the listener thread: notifications, the polling fallback, the lease sweeper ---- */
 
-/* Returns expired leases to 'accepted'; the number returned, or -1 when the sweep failed. */
-static long sweep(pg_store *s, PGconn *c)
+/* Returns expired leases, and those of nodes gone when gone_too (see the file's comment), to
+ * 'accepted'; the number returned, or -1 when the sweep failed. */
+static long sweep(pg_store *s, PGconn *c, int gone_too)
 {
     PGresult *r;
     wtd_err e;
+    char key[24];
+    snprintf(key, sizeof key, "%d", (int)NODE_LOCK);
+    const char *p[3] = {gone_too ? "t" : "f", s->cfg.node, key};
     if (run(c, "WITH back AS (UPDATE jobs SET status = 'accepted', progress = 0, started_ms = NULL, "
-               "message = 'requeued: the lease of ' || lease_owner || ' expired', updated_ms = wtd_now_ms(), "
+               "message = CASE WHEN lease_expires_ms < wtd_now_ms() THEN 'requeued: the lease of ' || lease_owner || "
+               "' expired' ELSE 'requeued: its node ' || lease_owner || ' is gone' END, updated_ms = wtd_now_ms(), "
                "lease_owner = NULL, lease_expires_ms = NULL WHERE status = 'running' AND "
-               "lease_expires_ms < wtd_now_ms() RETURNING id) SELECT count(*) FROM back",
-            0, NULL, &r, &e) != WTD_OK) {
+               "(lease_expires_ms < wtd_now_ms() OR ($1::boolean AND lease_owner <> $2 AND NOT EXISTS ("
+               "SELECT 1 FROM pg_locks l WHERE l.locktype = 'advisory' AND l.granted AND l.classid = $3::int::oid "
+               "AND l.objid = hashtext(lease_owner)::oid AND l.objsubid = 2 AND l.database = "
+               "(SELECT oid FROM pg_database WHERE datname = current_database())))) "
+               "RETURNING (message LIKE '%is gone') AS gone) "
+               "SELECT count(*), count(*) FILTER (WHERE gone) FROM back",
+            3, p, &r, &e) != WTD_OK) {
         fprintf(stderr, "wtd: store: lease sweep failed: %s\n", e.msg);
         return -1;
     }
-    long n = (long)col_ll(r, 0, 0);
+    long n = (long)col_ll(r, 0, 0), gone = (long)col_ll(r, 0, 1);
     PQclear(r);
     if (n > 0) {
         PQclear(PQexec(c, "NOTIFY wtd_work"));
         pthread_mutex_lock(&s->q.mu);
-        s->expired += n;
+        s->expired += n - gone;
+        s->released += gone;
         pthread_mutex_unlock(&s->q.mu);
-        fprintf(stderr, "wtd: store: %ld expired leases returned to accepted\n", n);
+        if (n > gone) fprintf(stderr, "wtd: store: %ld expired leases returned to accepted\n", n - gone);
+        if (gone) fprintf(stderr, "wtd: store: %ld leases of nodes gone returned to accepted\n", gone);
     }
     return n;
 }
@@ -658,7 +703,8 @@ static void *listener_main(void *arg)
     wtd_err e;
     PGconn *c = connect_to(s, &e);
     int listening = c && listen_on(c);
-    double next_sweep = 0, next_poll = 0;
+    double next_sweep = 0, next_poll = 0, up_since = c ? wtd_mono_s() : 0;
+    double settle = 2 * s->cfg.heartbeat_s + 1; /* see the file's comment */
     pthread_mutex_lock(&s->q.mu);
     while (!s->q.stopping) {
         wtd_store_listener l = s->lis;
@@ -669,13 +715,14 @@ static void *listener_main(void *arg)
             if (!c) c = connect_to(s, &e);
             else if (reconnect(s, &c)) work = 1;
             listening = c && PQstatus(c) == CONNECTION_OK && listen_on(c);
+            if (listening) up_since = wtd_mono_s();
         }
         if (listening) {
             struct pollfd pf = {.fd = PQsocket(c), .events = POLLIN};
             if (poll(&pf, 1, 100) > 0) work |= drain_notifies(s, c, &l);
             if (PQstatus(c) != CONNECTION_OK) listening = 0;
             if (listening && now >= next_sweep) {
-                if (sweep(s, c) > 0) work = 1;
+                if (sweep(s, c, now - up_since >= settle) > 0) work = 1;
                 next_sweep = now + s->cfg.sweep_s;
             }
         } else {
@@ -735,6 +782,7 @@ static wtd_rc pg_open(const wtd_store_config *cfg, wtd_store **out, wtd_err *e)
     pthread_mutex_init(&s->rmu, NULL);
     pthread_cond_init(&s->rfree, NULL);
     wtd_rc rc = (s->w = connect_to(s, e)) ? migrate(s->w, &s->version, e) : (e ? e->rc : WTD_EUNAVAILABLE);
+    if (rc == WTD_OK) lock_node(s, s->w);
     for (int i = 0; rc == WTD_OK && i < s->cfg.readers; i++) {
         rconn *r = calloc(1, sizeof *r);
         if (!r) rc = wtd_fail(e, WTD_ENOMEM, "out of memory");
@@ -808,6 +856,7 @@ static void pg_stats(wtd_store *base, wtd_store_stats *out)
     out->commit_s = s->commit_s;
     out->fenced = s->fenced;
     out->expired = s->expired;
+    out->released = s->released;
     out->reconnects = s->reconnects;
     pthread_mutex_unlock(&s->q.mu);
 }

@@ -47,7 +47,7 @@ stop_node() { # NAME: SIGTERM, waited for (at most 30 s); its exit status
     kill -9 "$pid" 2>/dev/null
     wait "$pid"
 }
-cleanup_nodes() { for n in a b c d; do pid=$(node_pid $n); [ -z "$pid" ] || kill -9 "$pid" 2>/dev/null; done; }
+cleanup_nodes() { for n in a b c d e f; do pid=$(node_pid $n); [ -z "$pid" ] || kill -9 "$pid" 2>/dev/null; done; }
 trap 'cleanup_nodes; pg_stop; rm -rf "$T"' EXIT
 
 start_node a 1 && start_node b 1 && start_node c 1 || { not_ok "the nodes start"; exit 1; }
@@ -121,7 +121,9 @@ is "$(pg_sql wt_nodes_db "SELECT count(*) FROM jobs j LEFT JOIN results r ON r.j
 is "$(pg_sql wt_nodes_db "SELECT count(*) FROM results")" "$(pg_sql wt_nodes_db "SELECT count(*) FROM jobs")" \
     "exactly one result per job"
 expired=$(( $(metric a wtd_store_leases_expired_total) + $(metric b wtd_store_leases_expired_total) ))
-check "the sweeper returned the expired leases ($expired)" test "$expired" -ge 2
+released=$(( $(metric a wtd_store_leases_released_total) + $(metric b wtd_store_leases_released_total) ))
+check "the sweeper returned the paused node's expired lease ($expired)" test "$expired" -ge 1
+check "and the dead node's leases ($expired expired, $released of a node gone)" test $((expired + released)) -ge 2
 reclaimed=$(pg_sql wt_nodes_db "SELECT count(*) FROM jobs WHERE attempts >= 2")
 check "the jobs of the dead and the paused node ran again elsewhere ($reclaimed)" test "$reclaimed" -ge 2
 fenced=$(metric b wtd_store_fenced_total)
@@ -149,7 +151,32 @@ dt=$(( $(now_ms) - t0 ))
 check "node $owner stopped the job within 1 s ($dt ms)" test "$dt" -lt 1000
 is "$(pg_sql wt_nodes_db "SELECT status FROM jobs WHERE id = $id")" dismissed "the job stays dismissed"
 
-for n in b d; do
+# a node killed and restarted under a new name: its session is gone, so its lease goes back
+# at the next sweep, long before the lease (60 s here) would expire
+stop_node d
+LEASE="--lease 60 --heartbeat 0.5 --sweep 0.3"
+start_node e 1 || not_ok "node e starts"
+id=$(echo "$long" | sed 's/"amplitude": "[^"]*"/"amplitude": "777 Pa"/' | curl -s --data-binary @- "$(node_url e)/v1/jobs" | jq -r .id)
+end=$(( $(date +%s) + 30 ))
+while [ "$(pg_sql wt_nodes_db "SELECT lease_owner FROM jobs WHERE id = $id")" != e ] && [ "$(date +%s)" -lt "$end" ]; do
+    sleep 0.02
+done
+is "$(pg_sql wt_nodes_db "SELECT status || ' ' || lease_owner FROM jobs WHERE id = $id")" "running e" "node e (lease 60 s) runs the long job"
+kill -9 "$PID_e"
+wait "$PID_e" 2>/dev/null
+PID_e=
+start_node f 1 || not_ok "node f (the same machine under a new name) starts"
+end=$(( $(date +%s) + 30 ))
+while [ "$(pg_sql wt_nodes_db "SELECT coalesce(lease_owner, '-') FROM jobs WHERE id = $id")" = e ] && [ "$(date +%s)" -lt "$end" ]; do
+    sleep 0.1
+done
+check "the killed node's lease is returned without waiting for its expiry" \
+    test "$(pg_sql wt_nodes_db "SELECT coalesce(lease_owner, '-') FROM jobs WHERE id = $id")" != e
+check "counted as a lease of a node gone" test $(( $(metric b wtd_store_leases_released_total) + $(metric f wtd_store_leases_released_total) )) -ge 1
+check "and logged" grep -q "leases of nodes gone returned" "$T/node-b.log" "$T/node-f.log"
+curl -s -o /dev/null -X DELETE "$(node_url f)/v1/jobs/$id"
+
+for n in b f; do
     stop_node $n
     is "$?" 0 "node $n exits 0 on SIGTERM"
 done
