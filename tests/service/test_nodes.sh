@@ -153,7 +153,10 @@ is "$(pg_sql wt_nodes_db "SELECT status FROM jobs WHERE id = $id")" dismissed "t
 
 # a node killed and restarted under a new name: its session is gone, so its lease goes back
 # at the next sweep, long before the lease (60 s here) would expire
-stop_node d
+for n in b d; do
+    stop_node $n
+    is "$?" 0 "node $n exits 0 on SIGTERM"
+done
 LEASE="--lease 60 --heartbeat 0.5 --sweep 0.3"
 start_node e 1 || not_ok "node e starts"
 id=$(echo "$long" | sed 's/"amplitude": "[^"]*"/"amplitude": "777 Pa"/' | curl -s --data-binary @- "$(node_url e)/v1/jobs" | jq -r .id)
@@ -172,14 +175,12 @@ while [ "$(pg_sql wt_nodes_db "SELECT coalesce(lease_owner, '-') FROM jobs WHERE
 done
 check "the killed node's lease is returned without waiting for its expiry" \
     test "$(pg_sql wt_nodes_db "SELECT coalesce(lease_owner, '-') FROM jobs WHERE id = $id")" != e
-check "counted as a lease of a node gone" test $(( $(metric b wtd_store_leases_released_total) + $(metric f wtd_store_leases_released_total) )) -ge 1
-check "and logged" grep -q "leases of nodes gone returned" "$T/node-b.log" "$T/node-f.log"
+check "counted as a lease of a node gone" test "$(metric f wtd_store_leases_released_total)" -ge 1
+check "and logged" grep -q "leases of nodes gone returned" "$T/node-f.log"
 curl -s -o /dev/null -X DELETE "$(node_url f)/v1/jobs/$id"
 
-for n in b f; do
-    stop_node $n
-    is "$?" 0 "node $n exits 0 on SIGTERM"
-done
+stop_node f
+is "$?" 0 "node f exits 0 on SIGTERM"
 is "$(pg_sql wt_nodes_db "SELECT count(*) FROM jobs WHERE status = 'running'")" 0 "no lease is left held"
 if grep -q 'runtime error\|ERROR: AddressSanitizer' "$T"/node-*.log; then not_ok "the sanitizers found nothing"; fi
 pg_stop
