@@ -1,7 +1,8 @@
 -- bench/wrk_post.lua - wrk script for bench_service.sh: POST /v1/jobs with a distinct small
 -- 1-D sphere case per request (the speed carries thread number and a counter, so no two
 -- requests resolve to the same case), counting the 201 answers.
--- wrk ... -s bench/wrk_post.lua URL -- SALT OUTPUTS
+-- wrk ... -s bench/wrk_post.lua URL -- SALT OUTPUTS   (OUTPUTS "default": no outputs member, the
+-- default outputs with the 200-sample trajectory)
 local threads = {}
 local next_id = 0
 
@@ -21,9 +22,10 @@ end
 
 function request()
     counter = counter + 1
+    local tail = outputs == "default" and "}" or string.format(', "outputs": %s}', outputs)
     local body = string.format('{"projectile": {"shape": "sphere", "diameter": "0.25 in", "material": "steel"}, '
-        .. '"impact": {"velocity": "%d.%07d ft/s"}, "target": {"layers": [{"material": "gelatin-20"}]}, "outputs": %s}',
-        600 + salt * 16 + tid, counter, outputs)
+        .. '"impact": {"velocity": "%d.%07d ft/s"}, "target": {"layers": [{"material": "gelatin-20"}]}%s',
+        600 + salt * 16 + tid, counter, tail)
     return wrk.format("POST", "/v1/jobs", {["Content-Type"] = "application/json"}, body)
 end
 

@@ -19,6 +19,7 @@ void wtd_config_default(wtd_config *c)
     long n = sysconf(_SC_NPROCESSORS_ONLN);
     c->workers = n > 0 ? (int)n : 1;
     c->http_threads = 2;
+    c->worker_nice = 10;
     c->queue_max = 10000;
     c->backlog_max = 1000000;
     c->job_timeout_s = 300;
@@ -44,7 +45,7 @@ void wtd_config_usage(void)
 {
     fputs("usage: wtd [--config FILE] [--listen HOST:PORT] [--db PATH | --store URL] [--workers N]\n"
           "           [--http-threads N] [--queue-max N] [--backlog-max N] [--job-timeout S]\n"
-          "           [--grace S] [--header-timeout S]\n"
+          "           [--grace S] [--header-timeout S] [--worker-nice N]\n"
           "           [--body-max BYTES] [--sync full|normal] [--token-file PATH]\n"
           "           [--conn-timeout S] [--conn-limit N] [--per-ip-limit N] [--list-max N]\n"
           "           [--batch-max N] [--running-delay S] [--node NAME] [--lease S]\n"
@@ -63,7 +64,9 @@ void wtd_config_usage(void)
           "wait in the store. --backlog-max N (1000000): submissions get 429 with Retry-After\n"
           "once the store holds this many accepted jobs.\n"
           "--header-timeout S (10): a connection that has not sent a request's headers S\n"
-          "seconds after it opened (or after its previous answer) is closed.\n",
+          "seconds after it opened (or after its previous answer) is closed.\n"
+          "--worker-nice N (10): the solver threads run N nice levels below the HTTP and\n"
+          "store threads, so that submissions are answered promptly while the cores solve.\n",
           stderr);
 }
 
@@ -124,6 +127,7 @@ static wtd_rc set_opt(wtd_config *c, const char *name, const char *v, wtd_err *e
     }
     INT_OPT("workers", workers, 1, 256)
     INT_OPT("http-threads", http_threads, 1, 64)
+    INT_OPT("worker-nice", worker_nice, 0, 19)
     INT_OPT("queue-max", queue_max, 1, 10000000)
     INT_OPT("body-max", body_max, 1024, WT_CASE_MAX_BYTES)
     INT_OPT("conn-timeout", conn_timeout_s, 1, 3600)

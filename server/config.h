@@ -15,6 +15,7 @@ typedef struct wtd_config {
     double heartbeat_s;      /* --heartbeat: 10 s, the lease renewal interval */
     double sweep_s;          /* --sweep: 5 s, the expired-lease sweep interval */
     int workers;             /* number of cores */
+    int worker_nice;         /* --worker-nice: 10, the workers' niceness above the HTTP and writer threads */
     int http_threads;        /* 2 */
     int queue_max;           /* 10000 accepted jobs a node holds in memory (the rest wait in the store) */
     long backlog_max;        /* 1000000 accepted jobs in the store before submissions get 429 */

@@ -31,6 +31,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include "jsonout.h"
 #include "provenance.h"
@@ -469,6 +472,9 @@ static void *worker_main(void *arg)
     char name[16];
     snprintf(name, sizeof name, "wtd-worker-%d", s->index);
     wtd_thread_name(name);
+    /* Linux: a thread's niceness is its own (setpriority on its thread id) */
+    if (q->cfg.nice > 0 && setpriority(PRIO_PROCESS, (id_t)syscall(SYS_gettid), q->cfg.nice) != 0)
+        fprintf(stderr, "wtd: worker %d: cannot lower its scheduling priority\n", s->index);
     for (;;) {
         pthread_mutex_lock(&q->mu);
         while (!q->count && !q->stopping) pthread_cond_wait(&q->work, &q->mu);

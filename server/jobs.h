@@ -23,6 +23,8 @@ typedef struct wtd_jobs wtd_jobs;
 
 typedef struct wtd_jobs_config {
     int workers;          /* threads (>= 1) */
+    int nice;             /* the worker threads' niceness (0-19) above the rest of the process:
+                           * the HTTP and writer threads win the cores when solvers compete */
     int queue_max;        /* accepted jobs held in memory (the rest wait in the store) */
     long backlog_max;     /* accepted jobs in the store before submissions get 429 (0: 10^6) */
     double job_timeout_s; /* a run longer than this is cancelled and fails with "timeout" */

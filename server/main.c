@@ -78,7 +78,7 @@ int main(int argc, char **argv)
         wtd_store_close(store);
         return 1;
     }
-    wtd_jobs_config jc = {.workers = cfg.workers, .queue_max = cfg.queue_max,
+    wtd_jobs_config jc = {.workers = cfg.workers, .nice = cfg.worker_nice, .queue_max = cfg.queue_max,
                           .backlog_max = cfg.backlog_max,
                           .job_timeout_s = cfg.job_timeout_s, .host = host,
                           .running_delay_s = cfg.running_delay_s, .heartbeat_s = cfg.heartbeat_s,
