@@ -7,7 +7,8 @@
 # 'accepted' and finished by the others; the paused node's late writes are refused (fenced)
 # and counted in its /metrics. Then a DELETE sent to one node cancels the job running on
 # another within a second (LISTEN/NOTIFY). Leases are short here (--lease 2 --heartbeat 0.4
-# --sweep 0.3) so that the test takes seconds; WT_NODES_JOBS sets the job count (600).
+# --sweep 0.3) so that the test takes seconds; WT_NODES_JOBS sets the job count (600;
+# bench/bench_nodes.sh runs it with 20,000).
 . tests/service/lib.sh
 
 if [ "$WT_STORE" != postgresql ]; then
@@ -105,14 +106,15 @@ acked=$(grep -c '^20[01]$' "$T/codes")
 is "$(grep -vc '^20[01]$' "$T/codes")" "$(grep -c '^000$' "$T/codes")" "every submission is acknowledged or was sent to the dead node"
 for k in $(seq 0 $((N - 1))); do jq -r '.id // empty' "$T/out.$k" 2>/dev/null; done | sort -un > "$T/acked"
 echo "# $acked of $N submissions acknowledged"
-end=$(( $(date +%s) + 180 ))
+lim=$((180 + N / 20))
+end=$(( $(date +%s) + lim ))
 while :; do
     open=$(pg_sql wt_nodes_db "SELECT count(*) FROM jobs WHERE status IN ('accepted', 'running')")
     [ "$open" = 0 ] && break
     [ "$(date +%s)" -lt "$end" ] || break
     sleep 0.2
 done
-is "$open" 0 "every job left accepted and running (within 180 s)"
+is "$open" 0 "every job left accepted and running (within $lim s)"
 pg_sql wt_nodes_db "SELECT id FROM jobs WHERE status = 'succeeded' ORDER BY id" > "$T/succeeded"
 check "every acknowledged job succeeded" sh -c "comm -23 '$T/acked' '$T/succeeded' | wc -l | grep -qx 0"
 is "$(pg_sql wt_nodes_db "SELECT count(*) FROM jobs WHERE status <> 'succeeded'")" 0 "no job failed or was dismissed"
