@@ -354,9 +354,11 @@ static int apply_submit(pg_store *s, wtd_submit_op *op, wtd_err *e)
                      "ON CONFLICT (key) DO NOTHING", 4, k, NULL, e) == WTD_OK ? 0 : -1;
 }
 
+static int claim_batch(pg_store *s, PGconn *c, wtd_claim_op *op, wtd_err *e);
+
 static int apply_claim(pg_store *s, wtd_claim_op *op, wtd_err *e)
 {
-    char now[24], id[24], max[24];
+    char now[24], id[24];
     PGresult *r;
     op->n = 0;
     if (op->job_id) {
@@ -375,8 +377,17 @@ static int apply_claim(pg_store *s, wtd_claim_op *op, wtd_err *e)
         PQclear(r);
         return 0;
     }
+    return claim_batch(s, s->w, op, e);
+}
+
+/* Claims up to op->max of the oldest accepted jobs on connection c, one statement. */
+static int claim_batch(pg_store *s, PGconn *c, wtd_claim_op *op, wtd_err *e)
+{
+    char now[24], max[24];
+    PGresult *r;
+    op->n = 0;
     const char *p[4] = {num(now, op->now_ms), num(max, op->max), s->cfg.node, s->lease_ms};
-    if (run(s->w, "UPDATE jobs SET status = 'running', progress = 0, message = '', started_ms = $1, "
+    if (run(c, "UPDATE jobs SET status = 'running', progress = 0, message = '', started_ms = $1, "
                   "updated_ms = $1, attempts = attempts + 1, lease_owner = $3, lease_expires_ms = wtd_now_ms() + $4 "
                   "WHERE id IN (SELECT id FROM jobs WHERE status = 'accepted' ORDER BY id LIMIT $2 "
                   "FOR UPDATE SKIP LOCKED) RETURNING id, attempts",
@@ -625,7 +636,31 @@ static void *writer_main(void *arg)
 static void pg_post(wtd_store *base, wtd_op *op) { wtd_wqueue_post(&((pg_store *)base)->q, op); }
 
 static void pg_submit(wtd_store *s, wtd_submit_op *op) { pg_post(s, &op->op); }
-static void pg_claim(wtd_store *s, wtd_claim_op *op) { pg_post(s, &op->op); }
+static rconn *reader_get(pg_store *s);
+static void reader_put(pg_store *s, rconn *r);
+
+/* A claim of the oldest accepted jobs is a statement of its own (autocommit) on a pooled
+ * connection, run at once on the caller's thread: it does not wait behind the writer's
+ * group of submissions and results, so idle workers get work while the writer is busy. A
+ * claim of one named job keeps its place in the writer's order (its finish follows it). */
+static void pg_claim(wtd_store *base, wtd_claim_op *op)
+{
+    pg_store *s = (pg_store *)base;
+    if (op->job_id) {
+        pg_post(base, &op->op);
+        return;
+    }
+    wtd_err_clear(&op->op.err);
+    rconn *r = reader_get(s);
+    if (!reconnect(s, &r->c)) conn_fail(&op->op.err, r->c, "PostgreSQL is not reachable");
+    else claim_batch(s, r->c, op, &op->op.err);
+    reader_put(s, r);
+    pthread_mutex_lock(&s->q.mu);
+    s->q.commits++;
+    s->q.ops++;
+    pthread_mutex_unlock(&s->q.mu);
+    if (op->op.done) op->op.done(&op->op);
+}
 static void pg_progress(wtd_store *s, wtd_progress_op *op) { pg_post(s, &op->op); }
 static void pg_finish(wtd_store *s, wtd_finish_op *op) { pg_post(s, &op->op); }
 static void pg_cancel(wtd_store *s, wtd_cancel_op *op) { pg_post(s, &op->op); }
@@ -1123,24 +1158,33 @@ static wtd_rc pg_study_counts(wtd_store *base, int64_t id, long counts[WTD_STATE
     return WTD_OK;
 }
 
+/* Pages of STUDY_PAGE members (keyset on member), so that a study of 10^5 members with their
+ * results is never held whole in memory. */
+enum { STUDY_PAGE = 512 };
 static wtd_rc pg_study_members(wtd_store *base, int64_t id, int with_results, wtd_member_fn cb, void *user, wtd_err *e)
 {
-    char b[24], w[24];
-    const char *p[2] = {num(b, id), num(w, with_results)};
-    PGresult *r;
-    wtd_rc rc = query((pg_store *)base,
-                      "SELECT j.member, j.id, j.status, CASE WHEN $2 <> 0 THEN r.result_json END, j.error_message "
-                      "FROM jobs j LEFT JOIN results r ON r.job_id = j.id WHERE j.study_id = $1 ORDER BY j.member",
-                      2, p, 0, &r, e);
-    if (rc != WTD_OK) return rc;
-    for (int i = 0; i < PQntuples(r); i++) {
-        wtd_member_row mr = {col_ll(r, i, 0), col_ll(r, i, 1), col_state(r, i, 2),
-                             PQgetisnull(r, i, 3) ? NULL : PQgetvalue(r, i, 3),
-                             PQgetisnull(r, i, 4) ? NULL : PQgetvalue(r, i, 4)};
-        if (cb(user, &mr)) break;
+    char b[24], w[24], a[24], l[24];
+    int64_t after = -1;
+    for (;;) {
+        const char *p[4] = {num(b, id), num(w, with_results), num(a, after), num(l, STUDY_PAGE)};
+        PGresult *r;
+        wtd_rc rc = query((pg_store *)base,
+                          "SELECT j.member, j.id, j.status, CASE WHEN $2 <> 0 THEN r.result_json END, j.error_message "
+                          "FROM jobs j LEFT JOIN results r ON r.job_id = j.id WHERE j.study_id = $1 AND j.member > $3 "
+                          "ORDER BY j.member LIMIT $4",
+                          4, p, 0, &r, e);
+        if (rc != WTD_OK) return rc;
+        int n = PQntuples(r), stop = 0;
+        for (int i = 0; i < n && !stop; i++) {
+            wtd_member_row mr = {col_ll(r, i, 0), col_ll(r, i, 1), col_state(r, i, 2),
+                                 PQgetisnull(r, i, 3) ? NULL : PQgetvalue(r, i, 3),
+                                 PQgetisnull(r, i, 4) ? NULL : PQgetvalue(r, i, 4)};
+            after = mr.member;
+            stop = cb(user, &mr);
+        }
+        PQclear(r);
+        if (stop || n < STUDY_PAGE) return WTD_OK;
     }
-    PQclear(r);
-    return WTD_OK;
 }
 
 static wtd_rc pg_study_jobs(wtd_store *base, int64_t id, int64_t after, int limit, wtd_job_fn cb, void *user, int *n,
