@@ -63,10 +63,28 @@ while [ $i -lt "$N" ]; do
     echo "$i $(node_url $n)" >> "$T/urls"
     i=$((i + 1))
 done
+# submit_all: CLIENTS curl processes (WT_NODES_CLIENTS, 1), each a keep-alive stream of its
+# share of the submissions (the i-th to node i % 3)
+CLIENTS=${WT_NODES_CLIENTS:-1}
 submit_all() {
+    k=0
+    while [ $k -lt "$CLIENTS" ]; do : > "$T/cfg.$k"; k=$((k + 1)); done
     while read -r k u; do
-        curl -s -o "$T/out.$k" -w "%{http_code}\n" --max-time 20 --data-binary @"$T/case.$k" "$u/v1/jobs"
-    done < "$T/urls" > "$T/codes"
+        f=$T/cfg.$((k % CLIENTS))
+        [ ! -s "$f" ] || echo next >> "$f"
+        printf 'url = "%s/v1/jobs"\ndata-binary = "@%s/case.%s"\noutput = "%s/out.%s"\nwrite-out = "%%{http_code}\\n"\nmax-time = 20\n' \
+            "$u" "$T" "$k" "$T" "$k" >> "$f"
+    done < "$T/urls"
+    pids=
+    k=0
+    while [ $k -lt "$CLIENTS" ]; do
+        curl -s -K "$T/cfg.$k" > "$T/codes.$k" &
+        pids="$pids $!"
+        k=$((k + 1))
+    done
+    # shellcheck disable=SC2086
+    wait $pids
+    cat "$T"/codes.* > "$T/codes"
 }
 submit_all &
 sub=$!
