@@ -266,6 +266,24 @@ static int existing_job(pg_store *s, wtd_submit_op *op, wtd_err *e)
     return 0;
 }
 
+/* The job of a study's member submitted already (by this node or another): WTD_EXISTING. */
+static int existing_member(pg_store *s, wtd_submit_op *op, wtd_err *e)
+{
+    char st[24], mem[24];
+    const char *p[2] = {num(st, op->study_id), num(mem, op->member)};
+    PGresult *r;
+    if (run(s->w, "SELECT id FROM jobs WHERE study_id = $1 AND member = $2", 2, p, &r, e) != WTD_OK) return -1;
+    int got = PQntuples(r) > 0;
+    if (got) {
+        op->job_id = col_ll(r, 0, 0);
+        op->op.err.rc = WTD_EXISTING;
+    }
+    PQclear(r);
+    if (!got) wtd_fail(e, WTD_ERROR, "study %lld member %lld: insert conflicted but no job holds it",
+                       (long long)op->study_id, (long long)op->member);
+    return got ? 0 : -1;
+}
+
 static int insert_job(pg_store *s, wtd_submit_op *op, wtd_err *e)
 {
     char now[24], st[24], mem[24];
@@ -280,10 +298,11 @@ static int insert_job(pg_store *s, wtd_submit_op *op, wtd_err *e)
                         op->study_id ? num(mem, op->member) : NULL};
     PGresult *r;
     /* one round trip; a node inserting the same case at once: the unique index decides, and
-     * the loser names the winner's job */
+     * the loser names the winner's job. Any unique index: the live hash, or a study's member
+     * (a member submitted by two nodes' expanders is one job, whatever its state) */
     wtd_rc rc = run(s->w, "WITH j AS (INSERT INTO jobs (case_sha256, hash, solver_version, created_ms, updated_ms, "
-                          "study_id, member) VALUES ($1, $2, $3, $4, $4, $7, $8) ON CONFLICT (hash) "
-                          "WHERE status IN ('accepted', 'running', 'succeeded') DO NOTHING RETURNING id), "
+                          "study_id, member) VALUES ($1, $2, $3, $4, $4, $7, $8) ON CONFLICT DO NOTHING "
+                          "RETURNING id), "
                           "c AS (INSERT INTO job_cases (job_id, case_json, resolved_json) SELECT id, $5, $6 FROM j) "
                           "SELECT id FROM j", 8, p, &r, e);
     free(case_text);
@@ -291,7 +310,13 @@ static int insert_job(pg_store *s, wtd_submit_op *op, wtd_err *e)
     int got = PQntuples(r) > 0;
     if (got) op->job_id = col_ll(r, 0, 0);
     PQclear(r);
-    if (!got) return existing_job(s, op, e);
+    if (!got) {
+        if (existing_job(s, op, e) != 0) return -1;
+        if (op->op.err.rc == WTD_OK && op->study_id) return existing_member(s, op, e);
+        if (op->op.err.rc != WTD_OK) return 0;
+        wtd_fail(e, WTD_ERROR, "job insert conflicted but no job holds its hash");
+        return -1;
+    }
     s->notify_work = 1;
     return 0;
 }
