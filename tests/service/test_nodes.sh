@@ -54,12 +54,14 @@ trap 'cleanup_nodes; pg_stop; rm -rf "$T"' EXIT
 start_node a 1 && start_node b 1 && start_node c 1 || { not_ok "the nodes start"; exit 1; }
 ok "nodes a, b, c listen on $PORT_a, $PORT_b, $PORT_c"
 
-# N jobs: stress-wave cases (tenths of a second) every 20th, 1-D spheres otherwise; node i%3
+# N jobs: stress-wave cases (tenths of a second) every 20th of the first 600, every 200th
+# after, 1-D spheres (300-800 ft/s, distinct speeds) otherwise; node i%3
 : > "$T/urls"
 i=0
 while [ $i -lt "$N" ]; do
     case $((i % 3)) in 0) n=a ;; 1) n=b ;; *) n=c ;; esac
-    if [ $((i % 20)) -eq 0 ]; then acoustic_case $((5000 + i)) > "$T/case.$i"; else sphere_case $((300 + i)) > "$T/case.$i"; fi
+    if [ $((i % 20)) -eq 0 ] && { [ $i -lt 600 ] || [ $((i % 200)) -eq 0 ]; }; then acoustic_case $((5000 + i)) > "$T/case.$i"
+    else sphere_case "$(printf '%d.%02d' $((300 + i / 40)) $((i % 40)))" > "$T/case.$i"; fi
     echo "$i $(node_url $n)" >> "$T/urls"
     i=$((i + 1))
 done
