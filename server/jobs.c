@@ -958,9 +958,11 @@ void wtd_jobs_enqueue_case(wtd_jobs *q, int64_t id, void *c, const char *case_sh
 int wtd_jobs_queued(wtd_jobs *q)
 {
     pthread_mutex_lock(&q->mu);
-    long n = q->backlog + q->since; /* a local store's count includes the ring */
-    if (q->shared) n += (long)q->count;
-    else if (n < (long)q->count) n = (long)q->count;
+    /* shared: the store's accepted jobs and this node's claimed ones; local: the ring, or
+     * while jobs wait in the store beyond it, the store's count (which includes the ring) */
+    long n = (long)q->count;
+    if (q->shared) n += q->backlog;
+    else if (q->spill && q->backlog + q->since > n) n = q->backlog + q->since;
     pthread_mutex_unlock(&q->mu);
     return n > INT_MAX ? INT_MAX : (int)n;
 }

@@ -251,14 +251,18 @@ typedef struct wtd_store_ops {
     /* Shared stores (NULL otherwise): from now until close, l (copied) hears of work added and
      * jobs dismissed anywhere, and of leases returned by the sweeper. */
     void (*set_listener)(wtd_store *s, const wtd_store_listener *l);
-    /* Studies (server/studies.c): the writes go through wtd_store_post (WTD_OP_STUDY_*). */
+    /* Studies (server/studies.c): the writes go through wtd_store_post (WTD_OP_STUDY_*). A
+     * member is an ordinary submission (wtd_submit_op with study_id and member), batched with
+     * the others in the writer's transactions; a (study, member) is inserted once, also when
+     * the expanders of two nodes submit it: the second names the first's job (WTD_EXISTING). */
     void (*study_write)(wtd_store *s, wtd_op *op);
     wtd_rc (*study_get)(wtd_store *s, int64_t id, wtd_study_row *row, wtd_err *e);
     /* Live (not dismissed) studies with id > after, id order. */
     wtd_rc (*study_list)(wtd_store *s, int64_t after, int limit, int live_only, wtd_id_fn cb, void *user, wtd_err *e);
     /* Member jobs by status. */
     wtd_rc (*study_counts)(wtd_store *s, int64_t id, long counts[WTD_STATE_COUNT], wtd_err *e);
-    /* The members submitted, member order, with their result texts when with_results. */
+    /* The members submitted, member order, with their result texts when with_results (read
+     * in pages: a large study is never held whole in memory). */
     wtd_rc (*study_members)(wtd_store *s, int64_t id, int with_results, wtd_member_fn cb, void *user, wtd_err *e);
     /* The member jobs with job id > after, id order, at most limit (GET /v1/jobs?study=ID). */
     wtd_rc (*study_jobs)(wtd_store *s, int64_t id, int64_t after, int limit, wtd_job_fn cb, void *user, int *n,

@@ -5,7 +5,8 @@
  * queued write operation and applies the group in one transaction (one commit, one WAL flush
  * on the server); reads borrow a connection of a pool. What sharing adds:
  * - Claims take the oldest accepted jobs with FOR UPDATE SKIP LOCKED (nodes claiming at once
- *   skip each other's rows instead of queueing on them) and give each a lease: the owner
+ *   skip each other's rows instead of queueing on them), one statement on a pooled connection
+ *   that does not wait behind the writer's group, and give each a lease: the owner
  *   (this node's name), the attempt (jobs.attempts after the claim) and an expiry on the
  *   database's clock, renewed by the heartbeat (a progress write).
  * - Fencing: progress, finish and requeue of a claimed job name owner and attempt and apply

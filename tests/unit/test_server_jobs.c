@@ -53,7 +53,8 @@ static int pending(void)
 
 static wtd_jobs *start(int workers, int queue_max, double timeout_s)
 {
-    wtd_jobs_config c = {.workers = workers, .queue_max = queue_max, .job_timeout_s = timeout_s, .host = "test"};
+    wtd_jobs_config c = {.workers = workers, .queue_max = queue_max, .backlog_max = queue_max,
+                         .job_timeout_s = timeout_s, .host = "test"};
     static wtd_metrics m;
     wtd_jobs *q = NULL;
     wtd_err e;
@@ -177,10 +178,14 @@ int main(void)
     CHECK_STATUS(wtd_jobs_cancel(q, queued), 1, "cancel takes it out of the queue");
     CHECK_STATUS(wtd_jobs_queued(q), 0, "queue empty");
 
-    /* the bound */
+    /* the bound: backlog_max (40 here) accepted jobs in the store, counted every 0.1 s */
+    usleep(250000);
+    long counts[WTD_STATE_COUNT];
+    CHECK_STATUS(st->ops->counts(st, counts, NULL), WTD_OK, "counts");
     int got = 0;
     while (wtd_jobs_reserve(q) && got < 100) got++;
-    CHECK_STATUS(got, 40, "queue_max = 40 places");
+    CHECK_STATUS(got, 40 - (int)counts[WTD_ACCEPTED], "backlog_max = 40: places for 40 less the %ld accepted in the store",
+                 counts[WTD_ACCEPTED]);
     for (int i = 0; i < got; i++) wtd_jobs_release(q);
     CHECK(wtd_jobs_retry_after(q) >= 1, "Retry-After at least 1 s");
 
