@@ -57,12 +57,13 @@ ok "nodes a, b, c listen on $PORT_a, $PORT_b, $PORT_c"
 # N jobs: stress-wave cases (tenths of a second) every 20th of the first 600, every 200th
 # after, 1-D spheres (300-800 ft/s, distinct speeds) otherwise; node i%3
 : > "$T/urls"
+ua=$(node_url a) ub=$(node_url b) uc=$(node_url c)
 i=0
 while [ $i -lt "$N" ]; do
-    case $((i % 3)) in 0) n=a ;; 1) n=b ;; *) n=c ;; esac
+    case $((i % 3)) in 0) u=$ua ;; 1) u=$ub ;; *) u=$uc ;; esac
     if [ $((i % 20)) -eq 0 ] && { [ $i -lt 600 ] || [ $((i % 200)) -eq 0 ]; }; then acoustic_case $((5000 + i)) > "$T/case.$i"
-    else sphere_case "$(printf '%d.%02d' $((300 + i / 40)) $((i % 40)))" > "$T/case.$i"; fi
-    echo "$i $(node_url $n)" >> "$T/urls"
+    else sphere_case "$((300 + i / 40)).$((i % 40 / 10))$((i % 10))" > "$T/case.$i"; fi
+    echo "$i $u" >> "$T/urls"
     i=$((i + 1))
 done
 # submit_all: CLIENTS curl processes (WT_NODES_CLIENTS, 1), each a keep-alive stream of its
@@ -124,7 +125,8 @@ wait $sub
 acked=$(grep -c '^20[01]$' "$T/codes")
 # the submissions sent to the killed node failed; every other one is acknowledged
 is "$(grep -vc '^20[01]$' "$T/codes")" "$(grep -c '^000$' "$T/codes")" "every submission is acknowledged or was sent to the dead node"
-for k in $(seq 0 $((N - 1))); do jq -r '.id // empty' "$T/out.$k" 2>/dev/null; done | sort -un > "$T/acked"
+# the ids answered (a 201 or 200 body opens with its id)
+find "$T" -name 'out.*' -exec grep -ho '^{"id":"[0-9]*"' {} + | tr -dc '0-9\n' | sort -un > "$T/acked"
 echo "# $acked of $N submissions acknowledged"
 lim=$((180 + N / 20))
 end=$(( $(date +%s) + lim ))
