@@ -6,7 +6,7 @@
 # WT_BUILD is the build directory (build/rel or build/asan), WT_BIN the one holding wt/wtd.
 #
 #   sh tests/run.sh         every tier (make test, what CI runs)
-#   sh tests/run.sh unit    the unit tests and the fuzz corpus replay alone (make check)
+#   sh tests/run.sh unit    the unit tests and the fuzz corpus replays alone (make check)
 set -u
 tier=${1:-all}
 : "${WT_BUILD:=build/rel}" "${WT_BIN:=bin}"
@@ -50,9 +50,6 @@ run_slow_tiers() {
     # the service tests once more on the PostgreSQL store (each test starts a cluster of its own)
     if command -v pg_config > /dev/null && [ -x "$(pg_config --bindir)/postgres" ]; then
         for s in tests/service/test_*.sh; do
-            # not yet on PostgreSQL: the study of 20000 members runs at about half the rate its
-            # 120 s bound needs there (a claim and a finish per member, each a round trip)
-            [ "$s" != tests/service/test_studies.sh ] || continue
             run_one "pg_$(basename "$s" .sh)" env WT_STORE=postgresql sh "$s"
         done
     else
@@ -61,7 +58,12 @@ run_slow_tiers() {
     fi
 }
 
-run_one fuzz_corpus "$WT_BUILD/tests/fuzz_case" --mutate 2000 tests/fuzz/corpus
+# each fuzz target on its corpus (tests/fuzz/corpus/NAME; libFuzzer itself runs in make fuzz)
+for t in "$WT_BUILD"/tests/fuzz_*; do
+    [ -x "$t" ] || continue
+    name=${t##*/fuzz_}
+    run_one "fuzz_$name" "$t" "tests/fuzz/corpus/$name"
+done
 [ "$tier" = unit ] || run_slow_tiers
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -5,7 +5,9 @@
  * crossed when delta(v_in) > L, leaving at v_out = delta^-1(delta(v_in) - L). Samples are
  * uniform in time; within a layer v(t) is the closed-form inverse of T, and the depth follows
  * from v(t) and the known time left to stop (wt__retard_motion_at: delta and T of the layer's
- * entry computed once), with nothing allocated beyond the result's arrays.
+ * entry computed once), with nothing allocated beyond the result's arrays. wt__traj1d_record
+ * turns the solution into the trajectory record the later stages and the writers read (the
+ * centre on the line of flight, the body axis along it), only when one of them asks.
  */
 #include "traj1d.h"
 
@@ -106,5 +108,36 @@ wt_status wt__traj1d_solve(const wt_traj1d_layer *layers, size_t n_layers, doubl
     }
     out->x[n - 1] = out->depth;
     out->v[n - 1] = out->cross[out->n_cross - 1].v_out;
+    return WT_OK;
+}
+
+wt_status wt__traj1d_record(const wt_traj1d *t1, const wt_traj1d_frame *f, int with_samples, wt_traj *tr)
+{
+    wt_vec3 dir = f->direction;
+    double m = f->mass;
+    tr->model = "1dof";
+    tr->direction = dir;
+    tr->entry_point = f->entry;
+    tr->start = wt_v3_axpy(-f->radius, dir, tr->entry_point);
+    tr->outcome = t1->outcome;
+    tr->depth = t1->depth;
+    tr->exit_velocity = t1->exit_velocity;
+    tr->time = t1->time;
+    tr->max_depth_time = t1->time;
+    double v0 = f->speed;
+    double v_end = t1->n_cross ? t1->cross[t1->n_cross - 1].v_out : v0;
+    tr->kinetic_energy_lost = 0.5 * m * (v0 * v0 - v_end * v_end);
+    if (!with_samples) return WT_OK;
+    wt_traj_sample s;
+    memset(&s, 0, sizeof s);
+    wt__traj_initial_rotation(dir, 0.0, s.rot);
+    for (size_t j = 0; j < t1->n; j++) {
+        s.t = t1->t[j];
+        s.x = wt_v3_axpy(t1->x[j], dir, tr->start);
+        s.v = wt_v3_scale(dir, t1->v[j]);
+        s.work = -0.5 * m * (v0 * v0 - t1->v[j] * t1->v[j]);
+        s.material = wt__target_material_index_at(f->target, s.x);
+        if (wt__traj_push(tr, &s) != WT_OK) return WT_ENOMEM;
+    }
     return WT_OK;
 }
