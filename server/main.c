@@ -78,7 +78,8 @@ int main(int argc, char **argv)
         wtd_store_close(store);
         return 1;
     }
-    wtd_jobs_config jc = {.workers = cfg.workers, .queue_max = cfg.queue_max,
+    wtd_jobs_config jc = {.workers = cfg.workers, .nice = cfg.worker_nice, .queue_max = cfg.queue_max,
+                          .backlog_max = cfg.backlog_max,
                           .job_timeout_s = cfg.job_timeout_s, .host = host,
                           .running_delay_s = cfg.running_delay_s, .heartbeat_s = cfg.heartbeat_s,
                           .finish_hook = wtd_studies_finish_hook, .hook_user = studies};
@@ -103,6 +104,7 @@ int main(int argc, char **argv)
     app.token = cfg.token[0] ? cfg.token : NULL;
     app.list_max = cfg.list_max;
     wtd_http_config hc = {.listen = cfg.listen, .threads = cfg.http_threads, .conn_timeout_s = cfg.conn_timeout_s,
+                          .header_timeout_s = cfg.header_timeout_s,
                           .conn_limit = cfg.conn_limit, .per_ip_limit = cfg.per_ip_limit};
     wtd_http *http = NULL;
     if (wtd_http_start(&app, &hc, &http, &err) != WTD_OK) {

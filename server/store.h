@@ -180,6 +180,7 @@ typedef struct wtd_store_stats {
     long checkpoints;        /* SQLite: WAL checkpoints */
     long fenced;             /* writes refused because their lease was gone */
     long expired;            /* leases returned to 'accepted' by the sweeper */
+    long released;           /* leases of nodes gone (no session) returned by the sweeper */
     long reconnects;         /* connections re-established after a loss */
 } wtd_store_stats;
 
@@ -245,20 +246,25 @@ typedef struct wtd_store_ops {
                    int *n, wtd_err *e);
     wtd_rc (*counts)(wtd_store *s, long counts[WTD_STATE_COUNT], wtd_err *e);
     /* Ids of the accepted jobs in id order, *n of them: the local queue of a store that is not
-     * shared (a shared store only counts them: its nodes claim their work). */
+     * shared (a shared store only counts them: its nodes claim their work). cb NULL: only the
+     * count, in *n. */
     wtd_rc (*accepted)(wtd_store *s, wtd_id_fn cb, void *user, long *n, wtd_err *e);
     void (*stats)(wtd_store *s, wtd_store_stats *out);
     /* Shared stores (NULL otherwise): from now until close, l (copied) hears of work added and
      * jobs dismissed anywhere, and of leases returned by the sweeper. */
     void (*set_listener)(wtd_store *s, const wtd_store_listener *l);
-    /* Studies (server/studies.c): the writes go through wtd_store_post (WTD_OP_STUDY_*). */
+    /* Studies (server/studies.c): the writes go through wtd_store_post (WTD_OP_STUDY_*). A
+     * member is an ordinary submission (wtd_submit_op with study_id and member), batched with
+     * the others in the writer's transactions; a (study, member) is inserted once, also when
+     * the expanders of two nodes submit it: the second names the first's job (WTD_EXISTING). */
     void (*study_write)(wtd_store *s, wtd_op *op);
     wtd_rc (*study_get)(wtd_store *s, int64_t id, wtd_study_row *row, wtd_err *e);
     /* Live (not dismissed) studies with id > after, id order. */
     wtd_rc (*study_list)(wtd_store *s, int64_t after, int limit, int live_only, wtd_id_fn cb, void *user, wtd_err *e);
     /* Member jobs by status. */
     wtd_rc (*study_counts)(wtd_store *s, int64_t id, long counts[WTD_STATE_COUNT], wtd_err *e);
-    /* The members submitted, member order, with their result texts when with_results. */
+    /* The members submitted, member order, with their result texts when with_results (read
+     * in pages: a large study is never held whole in memory). */
     wtd_rc (*study_members)(wtd_store *s, int64_t id, int with_results, wtd_member_fn cb, void *user, wtd_err *e);
     /* A page of them: member >= from, member order, at most limit; *n the rows passed to cb. */
     wtd_rc (*study_members_page)(wtd_store *s, int64_t id, int64_t from, int limit, int with_results, wtd_member_fn cb,

@@ -5,13 +5,19 @@
  * queued write operation and applies the group in one transaction (one commit, one WAL flush
  * on the server); reads borrow a connection of a pool. What sharing adds:
  * - Claims take the oldest accepted jobs with FOR UPDATE SKIP LOCKED (nodes claiming at once
- *   skip each other's rows instead of queueing on them) and give each a lease: the owner
+ *   skip each other's rows instead of queueing on them), one statement on a pooled connection
+ *   that does not wait behind the writer's group, and give each a lease: the owner
  *   (this node's name), the attempt (jobs.attempts after the claim) and an expiry on the
  *   database's clock, renewed by the heartbeat (a progress write).
  * - Fencing: progress, finish and requeue of a claimed job name owner and attempt and apply
  *   only while both still hold; otherwise they are refused with WTD_FENCED, counted and
  *   logged, so a node paused past its lease cannot overwrite the run that replaced it.
- * - The sweeper (the listener thread, every sweep_s) returns expired leases to 'accepted'.
+ * - The sweeper (the listener thread, every sweep_s) returns expired leases to 'accepted', and
+ *   at once the leases of a node that is gone: each node's writer session holds an advisory
+ *   lock named after the node (NODE_LOCK), and an owner with no such lock in pg_locks has no
+ *   session any more. After a connection loss every node needs a moment to reconnect and take
+ *   its lock again, so this rule applies only once the sweeper's own connection has been up
+ *   2 heartbeats + 1 s (a live node with leases writes a heartbeat within that time).
  * - LISTEN/NOTIFY: a transaction that adds accepted work sends one NOTIFY wtd_work (the
  *   server folds identical notifications of a transaction into one: the debounce), a cancel of
  *   a running job sends NOTIFY wtd_cancel with its id; the listener thread passes them to the
@@ -35,8 +41,14 @@
 
 #include "embed.h"
 #include "util.h"
+#include "wqueue.h"
 
-enum { MIGRATION_LOCK = 7367001 };
+/* Advisory lock keys: the migrations (one key), and a node's liveness (NODE_LOCK, hashtext of
+ * its name): the writer's session holds the node's lock while it is connected, so a node whose
+ * session is gone (killed, its machine down) holds none, and the sweeper returns its leases at
+ * once instead of after their expiry (a node restarted under a new name leaves the old name's
+ * leases to this). */
+enum { MIGRATION_LOCK = 7367001, NODE_LOCK = 7367002 };
 
 typedef struct rconn {
     PGconn *c;
@@ -51,13 +63,12 @@ typedef struct pg_store {
     PGconn *w;          /* the writer's connection (writer thread, or open) */
     pthread_t writer, listener;
     int writer_started, listener_started;
-    pthread_mutex_t mu; /* the queue, the counters, the listener callbacks */
-    pthread_cond_t have_work, room;
-    wtd_op *head, *tail;
-    int pending, stopping, writable, version;
-    long commits, ops, fenced, expired, reconnects;
+    wtd_wqueue q;       /* the write queue; its mutex also guards the counters and the listener */
+    int version;
+    long fenced, expired, reconnects;
     double apply_s, commit_s;
     int64_t start_id;   /* writer thread only */
+    long released;      /* leases of nodes gone, returned by the sweeper */
     int notify_work;    /* writer thread: the open transaction added accepted work */
     wtd_store_listener lis;
     int lis_busy;       /* the listener thread is using a copy of lis (callbacks may run) */
@@ -97,9 +108,9 @@ static int reconnect(pg_store *s, PGconn **c)
     if (*c && PQstatus(*c) == CONNECTION_OK) return 1;
     if (*c) PQreset(*c);
     if (!*c || PQstatus(*c) != CONNECTION_OK) return 0;
-    pthread_mutex_lock(&s->mu);
+    pthread_mutex_lock(&s->q.mu);
     s->reconnects++;
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
     fprintf(stderr, "wtd: store: reconnected to PostgreSQL\n");
     return 1;
 }
@@ -118,6 +129,26 @@ static wtd_rc run(PGconn *c, const char *sql, int n, const char *const *params, 
     if (res) *res = r;
     else PQclear(r);
     return WTD_OK;
+}
+
+/* Takes this node's liveness lock on connection c (the writer's, at open and after each
+ * reconnect). A second live session holding it means another process runs under this
+ * --node name: logged, and the leases of either are then only returned at expiry. */
+static void lock_node(pg_store *s, PGconn *c)
+{
+    char key[24];
+    snprintf(key, sizeof key, "%d", (int)NODE_LOCK);
+    const char *p[2] = {key, s->cfg.node};
+    PGresult *r;
+    wtd_err e;
+    if (run(c, "SELECT pg_try_advisory_lock($1::int, hashtext($2))", 2, p, &r, &e) != WTD_OK) {
+        fprintf(stderr, "wtd: store: cannot take the lock of node %s: %s\n", s->cfg.node, e.msg);
+        return;
+    }
+    if (strcmp(PQgetvalue(r, 0, 0), "t") != 0)
+        fprintf(stderr, "wtd: store: another live session holds node name %s: give each node its own --node\n",
+                s->cfg.node);
+    PQclear(r);
 }
 
 /* Decimal text of v in buf (24 bytes), for a parameter. */
@@ -239,6 +270,24 @@ static int existing_job(pg_store *s, wtd_submit_op *op, wtd_err *e)
     return 0;
 }
 
+/* The job of a study's member submitted already (by this node or another): WTD_EXISTING. */
+static int existing_member(pg_store *s, wtd_submit_op *op, wtd_err *e)
+{
+    char st[24], mem[24];
+    const char *p[2] = {num(st, op->study_id), num(mem, op->member)};
+    PGresult *r;
+    if (run(s->w, "SELECT id FROM jobs WHERE study_id = $1 AND member = $2", 2, p, &r, e) != WTD_OK) return -1;
+    int got = PQntuples(r) > 0;
+    if (got) {
+        op->job_id = col_ll(r, 0, 0);
+        op->op.err.rc = WTD_EXISTING;
+    }
+    PQclear(r);
+    if (!got) wtd_fail(e, WTD_ERROR, "study %lld member %lld: insert conflicted but no job holds it",
+                       (long long)op->study_id, (long long)op->member);
+    return got ? 0 : -1;
+}
+
 static int insert_job(pg_store *s, wtd_submit_op *op, wtd_err *e)
 {
     char now[24], st[24], mem[24];
@@ -253,10 +302,11 @@ static int insert_job(pg_store *s, wtd_submit_op *op, wtd_err *e)
                         op->study_id ? num(mem, op->member) : NULL};
     PGresult *r;
     /* one round trip; a node inserting the same case at once: the unique index decides, and
-     * the loser names the winner's job */
+     * the loser names the winner's job. Any unique index: the live hash, or a study's member
+     * (a member submitted by two nodes' expanders is one job, whatever its state) */
     wtd_rc rc = run(s->w, "WITH j AS (INSERT INTO jobs (case_sha256, hash, solver_version, created_ms, updated_ms, "
-                          "study_id, member) VALUES ($1, $2, $3, $4, $4, $7, $8) ON CONFLICT (hash) "
-                          "WHERE status IN ('accepted', 'running', 'succeeded') DO NOTHING RETURNING id), "
+                          "study_id, member) VALUES ($1, $2, $3, $4, $4, $7, $8) ON CONFLICT DO NOTHING "
+                          "RETURNING id), "
                           "c AS (INSERT INTO job_cases (job_id, case_json, resolved_json) SELECT id, $5, $6 FROM j) "
                           "SELECT id FROM j", 8, p, &r, e);
     free(case_text);
@@ -264,7 +314,13 @@ static int insert_job(pg_store *s, wtd_submit_op *op, wtd_err *e)
     int got = PQntuples(r) > 0;
     if (got) op->job_id = col_ll(r, 0, 0);
     PQclear(r);
-    if (!got) return existing_job(s, op, e);
+    if (!got) {
+        if (existing_job(s, op, e) != 0) return -1;
+        if (op->op.err.rc == WTD_OK && op->study_id) return existing_member(s, op, e);
+        if (op->op.err.rc != WTD_OK) return 0;
+        wtd_fail(e, WTD_ERROR, "job insert conflicted but no job holds its hash");
+        return -1;
+    }
     s->notify_work = 1;
     return 0;
 }
@@ -359,9 +415,11 @@ static int apply_submit(pg_store *s, wtd_submit_op *op, wtd_err *e)
                      "ON CONFLICT (key) DO NOTHING", 4, k, NULL, e) == WTD_OK ? 0 : -1;
 }
 
+static int claim_batch(pg_store *s, PGconn *c, wtd_claim_op *op, wtd_err *e);
+
 static int apply_claim(pg_store *s, wtd_claim_op *op, wtd_err *e)
 {
-    char now[24], id[24], max[24];
+    char now[24], id[24];
     PGresult *r;
     op->n = 0;
     if (op->job_id) {
@@ -380,8 +438,17 @@ static int apply_claim(pg_store *s, wtd_claim_op *op, wtd_err *e)
         PQclear(r);
         return 0;
     }
+    return claim_batch(s, s->w, op, e);
+}
+
+/* Claims up to op->max of the oldest accepted jobs on connection c, one statement. */
+static int claim_batch(pg_store *s, PGconn *c, wtd_claim_op *op, wtd_err *e)
+{
+    char now[24], max[24];
+    PGresult *r;
+    op->n = 0;
     const char *p[4] = {num(now, op->now_ms), num(max, op->max), s->cfg.node, s->lease_ms};
-    if (run(s->w, "UPDATE jobs SET status = 'running', progress = 0, message = '', started_ms = $1, "
+    if (run(c, "UPDATE jobs SET status = 'running', progress = 0, message = '', started_ms = $1, "
                   "updated_ms = $1, attempts = attempts + 1, lease_owner = $3, lease_expires_ms = wtd_now_ms() + $4 "
                   "WHERE id IN (SELECT id FROM jobs WHERE status = 'accepted' ORDER BY id LIMIT $2 "
                   "FOR UPDATE SKIP LOCKED) RETURNING id, attempts",
@@ -419,9 +486,9 @@ static int unchanged(pg_store *s, wtd_op *op, int64_t job_id, int attempt, wtd_s
             wtd_fail(&op->err, WTD_FENCED, "job %lld is %s under the lease of %s attempt %lld, not %s attempt %d",
                      (long long)job_id, wtd_state_name(*found), PQgetisnull(r, 0, 1) ? "nobody" : PQgetvalue(r, 0, 1),
                      col_ll(r, 0, 2), s->cfg.node, attempt);
-            pthread_mutex_lock(&s->mu);
+            pthread_mutex_lock(&s->q.mu);
             s->fenced++;
-            pthread_mutex_unlock(&s->mu);
+            pthread_mutex_unlock(&s->q.mu);
         }
     }
     PQclear(r);
@@ -584,29 +651,15 @@ static int apply(pg_store *s, wtd_op *op, wtd_err *e)
 
 /* ---- the writer thread ---- */
 
-static wtd_op *take_batch(pg_store *s)
-{
-    pthread_mutex_lock(&s->mu);
-    while (!s->head && !s->stopping) pthread_cond_wait(&s->have_work, &s->mu);
-    wtd_op *batch = s->head, *last = s->head;
-    if (batch) {
-        int n = 1;
-        while (last->next && n < s->cfg.batch_max) last = last->next, n++;
-        s->head = last->next;
-        if (!s->head) s->tail = NULL;
-        last->next = NULL;
-    }
-    pthread_mutex_unlock(&s->mu);
-    return batch;
-}
-
 /* One transaction for the group; 0, or -1 with the cause in *e (rolled back). */
 static int run_batch(pg_store *s, wtd_op *batch, wtd_err *e)
 {
+    int was_up = s->w && PQstatus(s->w) == CONNECTION_OK;
     if (!reconnect(s, &s->w)) {
         conn_fail(e, s->w, "PostgreSQL is not reachable");
         return -1;
     }
+    if (!was_up) lock_node(s, s->w); /* a new session: the old one's lock went with it */
     double t0 = wtd_mono_s();
     s->notify_work = 0;
     int failed = run(s->w, "BEGIN", 0, NULL, NULL, e) != WTD_OK;
@@ -616,10 +669,10 @@ static int run_batch(pg_store *s, wtd_op *batch, wtd_err *e)
     double t1 = wtd_mono_s();
     if (!failed && run(s->w, "COMMIT", 0, NULL, NULL, e) != WTD_OK) failed = 1;
     double t2 = wtd_mono_s();
-    pthread_mutex_lock(&s->mu);
+    pthread_mutex_lock(&s->q.mu);
     s->apply_s += t1 - t0;
     s->commit_s += t2 - t1;
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
     if (!failed) return 0;
     if (PQstatus(s->w) == CONNECTION_OK) PQclear(PQexec(s->w, "ROLLBACK"));
     else e->rc = WTD_EUNAVAILABLE;
@@ -627,58 +680,48 @@ static int run_batch(pg_store *s, wtd_op *batch, wtd_err *e)
     return -1;
 }
 
-static void complete_all(pg_store *s, wtd_op *list, const wtd_err *failure)
-{
-    int n = 0;
-    for (wtd_op *op = list; op; op = op->next) n++;
-    while (list) {
-        wtd_op *next = list->next;
-        if (failure) list->err = *failure;
-        else if (list->err.rc == WTD_FENCED) fprintf(stderr, "wtd: store: refused: %s\n", list->err.msg);
-        wtd_op_done_fn done = list->done;
-        if (done) done(list); /* may free list */
-        list = next;
-    }
-    pthread_mutex_lock(&s->mu);
-    s->commits++;
-    s->ops += n;
-    s->pending -= n;
-    s->writable = !failure;
-    pthread_cond_broadcast(&s->room);
-    pthread_mutex_unlock(&s->mu);
-}
-
 static void *writer_main(void *arg)
 {
     pg_store *s = arg;
     wtd_thread_name("wtd-pg-writer");
     wtd_op *batch;
-    while ((batch = take_batch(s))) {
+    while ((batch = wtd_wqueue_take(&s->q))) {
         wtd_err e;
         wtd_err_clear(&e);
         int failed = run_batch(s, batch, &e);
-        complete_all(s, batch, failed ? &e : NULL);
+        wtd_wqueue_complete(&s->q, batch, failed ? &e : NULL);
     }
     return NULL;
 }
 
-static void pg_post(wtd_store *base, wtd_op *op)
-{
-    pg_store *s = (pg_store *)base;
-    op->next = NULL;
-    wtd_err_clear(&op->err);
-    pthread_mutex_lock(&s->mu);
-    while (s->pending >= s->cfg.pending_max && !s->stopping) pthread_cond_wait(&s->room, &s->mu);
-    if (s->tail) s->tail->next = op;
-    else s->head = op;
-    s->tail = op;
-    s->pending++;
-    pthread_cond_signal(&s->have_work);
-    pthread_mutex_unlock(&s->mu);
-}
+static void pg_post(wtd_store *base, wtd_op *op) { wtd_wqueue_post(&((pg_store *)base)->q, op); }
 
 static void pg_submit(wtd_store *s, wtd_submit_op *op) { pg_post(s, &op->op); }
-static void pg_claim(wtd_store *s, wtd_claim_op *op) { pg_post(s, &op->op); }
+static rconn *reader_get(pg_store *s);
+static void reader_put(pg_store *s, rconn *r);
+
+/* A claim of the oldest accepted jobs is a statement of its own (autocommit) on a pooled
+ * connection, run at once on the caller's thread: it does not wait behind the writer's
+ * group of submissions and results, so idle workers get work while the writer is busy. A
+ * claim of one named job keeps its place in the writer's order (its finish follows it). */
+static void pg_claim(wtd_store *base, wtd_claim_op *op)
+{
+    pg_store *s = (pg_store *)base;
+    if (op->job_id) {
+        pg_post(base, &op->op);
+        return;
+    }
+    wtd_err_clear(&op->op.err);
+    rconn *r = reader_get(s);
+    if (!reconnect(s, &r->c)) conn_fail(&op->op.err, r->c, "PostgreSQL is not reachable");
+    else claim_batch(s, r->c, op, &op->op.err);
+    reader_put(s, r);
+    pthread_mutex_lock(&s->q.mu);
+    s->q.commits++;
+    s->q.ops++;
+    pthread_mutex_unlock(&s->q.mu);
+    if (op->op.done) op->op.done(&op->op);
+}
 static void pg_progress(wtd_store *s, wtd_progress_op *op) { pg_post(s, &op->op); }
 static void pg_finish(wtd_store *s, wtd_finish_op *op) { pg_post(s, &op->op); }
 static void pg_cancel(wtd_store *s, wtd_cancel_op *op) { pg_post(s, &op->op); }
@@ -690,27 +733,39 @@ static void pg_study_write(wtd_store *s, wtd_op *op) { pg_post(s, op); }
 
 /* ---- the listener thread: notifications, the polling fallback, the lease sweeper ---- */
 
-/* Returns expired leases to 'accepted'; the number returned, or -1 when the sweep failed. */
-static long sweep(pg_store *s, PGconn *c)
+/* Returns expired leases, and those of nodes gone when gone_too (see the file's comment), to
+ * 'accepted'; the number returned, or -1 when the sweep failed. */
+static long sweep(pg_store *s, PGconn *c, int gone_too)
 {
     PGresult *r;
     wtd_err e;
+    char key[24];
+    snprintf(key, sizeof key, "%d", (int)NODE_LOCK);
+    const char *p[3] = {gone_too ? "t" : "f", s->cfg.node, key};
     if (run(c, "WITH back AS (UPDATE jobs SET status = 'accepted', progress = 0, started_ms = NULL, "
-               "message = 'requeued: the lease of ' || lease_owner || ' expired', updated_ms = wtd_now_ms(), "
+               "message = CASE WHEN lease_expires_ms < wtd_now_ms() THEN 'requeued: the lease of ' || lease_owner || "
+               "' expired' ELSE 'requeued: its node ' || lease_owner || ' is gone' END, updated_ms = wtd_now_ms(), "
                "lease_owner = NULL, lease_expires_ms = NULL WHERE status = 'running' AND "
-               "lease_expires_ms < wtd_now_ms() RETURNING id) SELECT count(*) FROM back",
-            0, NULL, &r, &e) != WTD_OK) {
+               "(lease_expires_ms < wtd_now_ms() OR ($1::boolean AND lease_owner <> $2 AND NOT EXISTS ("
+               "SELECT 1 FROM pg_locks l WHERE l.locktype = 'advisory' AND l.granted AND l.classid = $3::int::oid "
+               "AND l.objid = hashtext(lease_owner)::oid AND l.objsubid = 2 AND l.database = "
+               "(SELECT oid FROM pg_database WHERE datname = current_database())))) "
+               "RETURNING (message LIKE '%is gone') AS gone) "
+               "SELECT count(*), count(*) FILTER (WHERE gone) FROM back",
+            3, p, &r, &e) != WTD_OK) {
         fprintf(stderr, "wtd: store: lease sweep failed: %s\n", e.msg);
         return -1;
     }
-    long n = (long)col_ll(r, 0, 0);
+    long n = (long)col_ll(r, 0, 0), gone = (long)col_ll(r, 0, 1);
     PQclear(r);
     if (n > 0) {
         PQclear(PQexec(c, "NOTIFY wtd_work"));
-        pthread_mutex_lock(&s->mu);
-        s->expired += n;
-        pthread_mutex_unlock(&s->mu);
-        fprintf(stderr, "wtd: store: %ld expired leases returned to accepted\n", n);
+        pthread_mutex_lock(&s->q.mu);
+        s->expired += n - gone;
+        s->released += gone;
+        pthread_mutex_unlock(&s->q.mu);
+        if (n > gone) fprintf(stderr, "wtd: store: %ld expired leases returned to accepted\n", n - gone);
+        if (gone) fprintf(stderr, "wtd: store: %ld leases of nodes gone returned to accepted\n", gone);
     }
     return n;
 }
@@ -744,26 +799,28 @@ static void *listener_main(void *arg)
     wtd_err e;
     PGconn *c = connect_to(s, &e);
     int listening = c && listen_on(c);
-    double next_sweep = 0, next_poll = 0;
-    pthread_mutex_lock(&s->mu);
-    while (!s->stopping) {
+    double next_sweep = 0, next_poll = 0, up_since = c ? wtd_mono_s() : 0;
+    double settle = 2 * s->cfg.heartbeat_s + 1; /* see the file's comment */
+    pthread_mutex_lock(&s->q.mu);
+    while (!s->q.stopping) {
         wtd_store_listener l = s->lis;
         s->lis_copy_gen = s->lis_gen;
         s->lis_busy = 1; /* until the lock is taken again: pg_set_listener waits for it */
-        pthread_mutex_unlock(&s->mu);
+        pthread_mutex_unlock(&s->q.mu);
         double now = wtd_mono_s();
         int work = 0;
         if (!listening) { /* lost, or never up: try again every half second */
             if (!c) c = connect_to(s, &e);
             else if (reconnect(s, &c)) work = 1;
             listening = c && PQstatus(c) == CONNECTION_OK && listen_on(c);
+            if (listening) up_since = wtd_mono_s();
         }
         if (listening) {
             struct pollfd pf = {.fd = PQsocket(c), .events = POLLIN};
             if (poll(&pf, 1, 100) > 0) work |= drain_notifies(s, c, &l);
             if (PQstatus(c) != CONNECTION_OK) listening = 0;
             if (listening && now >= next_sweep) {
-                if (sweep(s, c) > 0) work = 1;
+                if (sweep(s, c, now - up_since >= settle) > 0) work = 1;
                 next_sweep = now + s->cfg.sweep_s;
             }
         } else {
@@ -775,11 +832,11 @@ static void *listener_main(void *arg)
             next_poll = now + 1.0;
         }
         if (work && l.wake) l.wake(l.user);
-        pthread_mutex_lock(&s->mu);
+        pthread_mutex_lock(&s->q.mu);
         s->lis_busy = 0;
         pthread_cond_broadcast(&s->lis_idle);
     }
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
     PQfinish(c);
     return NULL;
 }
@@ -787,13 +844,13 @@ static void *listener_main(void *arg)
 static void pg_set_listener(wtd_store *base, const wtd_store_listener *l)
 {
     pg_store *s = (pg_store *)base;
-    pthread_mutex_lock(&s->mu);
+    pthread_mutex_lock(&s->q.mu);
     /* a callback of the listener in use may still run: once this returns, none of the old
      * listener's runs any more, so that its user (the job queue) can be freed */
     s->lis = *l;
     unsigned gen = ++s->lis_gen;
-    while (s->lis_busy && s->lis_copy_gen != gen) pthread_cond_wait(&s->lis_idle, &s->mu);
-    pthread_mutex_unlock(&s->mu);
+    while (s->lis_busy && s->lis_copy_gen != gen) pthread_cond_wait(&s->lis_idle, &s->q.mu);
+    pthread_mutex_unlock(&s->q.mu);
 }
 
 /* ---- open, recover, close ---- */
@@ -825,14 +882,12 @@ static wtd_rc pg_open(const wtd_store_config *cfg, wtd_store **out, wtd_err *e)
     const char *p = cfg->path;
     snprintf(s->conninfo, sizeof s->conninfo, "%s", !strcmp(p, "postgresql:") || !strcmp(p, "postgres:") ? "" : p);
     num(s->lease_ms, (long long)(cfg->lease_s * 1000 + 0.5));
-    s->writable = 1;
-    pthread_mutex_init(&s->mu, NULL);
-    pthread_cond_init(&s->have_work, NULL);
-    pthread_cond_init(&s->room, NULL);
+    wtd_wqueue_init(&s->q, s->cfg.batch_max, s->cfg.pending_max);
     pthread_cond_init(&s->lis_idle, NULL);
     pthread_mutex_init(&s->rmu, NULL);
     pthread_cond_init(&s->rfree, NULL);
     wtd_rc rc = (s->w = connect_to(s, e)) ? migrate(s->w, &s->version, e) : (e ? e->rc : WTD_EUNAVAILABLE);
+    if (rc == WTD_OK) lock_node(s, s->w);
     for (int i = 0; rc == WTD_OK && i < s->cfg.readers; i++) {
         rconn *r = calloc(1, sizeof *r);
         if (!r) rc = wtd_fail(e, WTD_ENOMEM, "out of memory");
@@ -858,14 +913,14 @@ static wtd_rc pg_recover(wtd_store *base, long *requeued, wtd_err *e)
     pg_store *s = (pg_store *)base;
     PGresult *r;
     const char *p[1] = {s->cfg.node};
-    pthread_mutex_lock(&s->mu); /* the writer is idle: nothing was posted yet */
+    pthread_mutex_lock(&s->q.mu); /* the writer is idle: nothing was posted yet */
     wtd_rc rc = run(s->w, "WITH back AS (UPDATE jobs SET status = 'accepted', progress = 0, started_ms = NULL, "
                           "message = 'requeued at start: the previous run of its node stopped while it ran', "
                           "updated_ms = wtd_now_ms(), lease_owner = NULL, lease_expires_ms = NULL "
                           "WHERE status = 'running' AND (lease_owner = $1 OR lease_expires_ms < wtd_now_ms()) "
                           "RETURNING id) SELECT count(*) FROM back",
                     1, p, &r, e);
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
     if (rc != WTD_OK) return rc;
     *requeued = (long)col_ll(r, 0, 0);
     PQclear(r);
@@ -875,11 +930,7 @@ static wtd_rc pg_recover(wtd_store *base, long *requeued, wtd_err *e)
 static void pg_close(wtd_store *base)
 {
     pg_store *s = (pg_store *)base;
-    pthread_mutex_lock(&s->mu);
-    s->stopping = 1;
-    pthread_cond_broadcast(&s->have_work);
-    pthread_cond_broadcast(&s->room);
-    pthread_mutex_unlock(&s->mu);
+    wtd_wqueue_stop(&s->q);
     if (s->writer_started) pthread_join(s->writer, NULL);
     if (s->listener_started) pthread_join(s->listener, NULL);
     PQfinish(s->w);
@@ -889,9 +940,7 @@ static void pg_close(wtd_store *base)
         PQfinish(r->c);
         free(r);
     }
-    pthread_mutex_destroy(&s->mu);
-    pthread_cond_destroy(&s->have_work);
-    pthread_cond_destroy(&s->room);
+    wtd_wqueue_destroy(&s->q);
     pthread_cond_destroy(&s->lis_idle);
     pthread_mutex_destroy(&s->rmu);
     pthread_cond_destroy(&s->rfree);
@@ -903,18 +952,19 @@ static void pg_stats(wtd_store *base, wtd_store_stats *out)
     pg_store *s = (pg_store *)base;
     memset(out, 0, sizeof *out);
     out->backend = "postgresql";
-    pthread_mutex_lock(&s->mu);
+    pthread_mutex_lock(&s->q.mu);
     out->version = s->version;
-    out->writable = s->writable;
-    out->pending = s->pending;
-    out->transactions = s->commits;
-    out->ops = s->ops;
+    out->writable = s->q.writable;
+    out->pending = s->q.pending;
+    out->transactions = s->q.commits;
+    out->ops = s->q.ops;
     out->apply_s = s->apply_s;
     out->commit_s = s->commit_s;
     out->fenced = s->fenced;
     out->expired = s->expired;
+    out->released = s->released;
     out->reconnects = s->reconnects;
-    pthread_mutex_unlock(&s->mu);
+    pthread_mutex_unlock(&s->q.mu);
 }
 
 /* ---- reads ---- */
@@ -1074,6 +1124,19 @@ static wtd_rc pg_get_artifact(wtd_store *base, int64_t id, const char *name, cha
     return rc;
 }
 
+/* The jobs of a listing's result r, in order, to cb until it says stop (*n: rows walked); clears r. */
+static wtd_rc walk_jobs(PGresult *r, wtd_job_fn cb, void *user, int *n)
+{
+    wtd_job j;
+    for (int i = 0; i < PQntuples(r); i++) {
+        row_to_job(r, i, &j);
+        ++*n;
+        if (cb(user, &j)) break;
+    }
+    PQclear(r);
+    return WTD_OK;
+}
+
 static wtd_rc pg_list(wtd_store *base, const wtd_state *status, int64_t after, int limit, wtd_job_fn cb, void *user,
                       int *n, wtd_err *e)
 {
@@ -1085,15 +1148,7 @@ static wtd_rc pg_list(wtd_store *base, const wtd_state *status, int64_t after, i
                       status ? "SELECT " JOB_COLS " FROM jobs WHERE status = $3 AND id > $1 ORDER BY id LIMIT $2"
                              : "SELECT " JOB_COLS " FROM jobs WHERE id > $1 ORDER BY id LIMIT $2",
                       status ? 3 : 2, p, 0, &r, e);
-    if (rc != WTD_OK) return rc;
-    wtd_job j;
-    for (int i = 0; i < PQntuples(r); i++) {
-        row_to_job(r, i, &j);
-        ++*n;
-        if (cb(user, &j)) break;
-    }
-    PQclear(r);
-    return WTD_OK;
+    return rc == WTD_OK ? walk_jobs(r, cb, user, n) : rc;
 }
 
 static wtd_rc pg_counts(wtd_store *base, long counts[WTD_STATE_COUNT], wtd_err *e)
@@ -1249,15 +1304,7 @@ static wtd_rc pg_study_jobs(wtd_store *base, int64_t id, int64_t after, int limi
     *n = 0;
     wtd_rc rc = query((pg_store *)base, "SELECT " JOB_COLS " FROM jobs WHERE study_id = $3 AND id > $1 "
                                         "ORDER BY id LIMIT $2", 3, p, 0, &r, e);
-    if (rc != WTD_OK) return rc;
-    wtd_job j;
-    for (int i = 0; i < PQntuples(r); i++) {
-        row_to_job(r, i, &j);
-        ++*n;
-        if (cb(user, &j)) break;
-    }
-    PQclear(r);
-    return WTD_OK;
+    return rc == WTD_OK ? walk_jobs(r, cb, user, n) : rc;
 }
 
 static const wtd_store_ops pg_ops = {

@@ -7,7 +7,8 @@
 # 'accepted' and finished by the others; the paused node's late writes are refused (fenced)
 # and counted in its /metrics. Then a DELETE sent to one node cancels the job running on
 # another within a second (LISTEN/NOTIFY). Leases are short here (--lease 2 --heartbeat 0.4
-# --sweep 0.3) so that the test takes seconds; WT_NODES_JOBS sets the job count (600).
+# --sweep 0.3) so that the test takes seconds; WT_NODES_JOBS sets the job count (600;
+# bench/bench_nodes.sh runs it with 20,000).
 . tests/service/lib.sh
 
 if [ "$WT_STORE" != postgresql ]; then
@@ -47,25 +48,46 @@ stop_node() { # NAME: SIGTERM, waited for (at most 30 s); its exit status
     kill -9 "$pid" 2>/dev/null
     wait "$pid"
 }
-cleanup_nodes() { for n in a b c d; do pid=$(node_pid $n); [ -z "$pid" ] || kill -9 "$pid" 2>/dev/null; done; }
+cleanup_nodes() { for n in a b c d e f; do pid=$(node_pid $n); [ -z "$pid" ] || kill -9 "$pid" 2>/dev/null; done; }
 trap 'cleanup_nodes; pg_stop; rm -rf "$T"' EXIT
 
 start_node a 1 && start_node b 1 && start_node c 1 || { not_ok "the nodes start"; exit 1; }
 ok "nodes a, b, c listen on $PORT_a, $PORT_b, $PORT_c"
 
-# N jobs: stress-wave cases (tenths of a second) every 20th, 1-D spheres otherwise; node i%3
+# N jobs: stress-wave cases (tenths of a second) every 20th of the first 600, every 200th
+# after, 1-D spheres (300-800 ft/s, distinct speeds) otherwise; node i%3
 : > "$T/urls"
+ua=$(node_url a) ub=$(node_url b) uc=$(node_url c)
 i=0
 while [ $i -lt "$N" ]; do
-    case $((i % 3)) in 0) n=a ;; 1) n=b ;; *) n=c ;; esac
-    if [ $((i % 20)) -eq 0 ]; then acoustic_case $((5000 + i)) > "$T/case.$i"; else sphere_case $((300 + i)) > "$T/case.$i"; fi
-    echo "$i $(node_url $n)" >> "$T/urls"
+    case $((i % 3)) in 0) u=$ua ;; 1) u=$ub ;; *) u=$uc ;; esac
+    if [ $((i % 20)) -eq 0 ] && { [ $i -lt 600 ] || [ $((i % 200)) -eq 0 ]; }; then acoustic_case $((5000 + i)) > "$T/case.$i"
+    else sphere_case "$((300 + i / 40)).$((i % 40 / 10))$((i % 10))" > "$T/case.$i"; fi
+    echo "$i $u" >> "$T/urls"
     i=$((i + 1))
 done
+# submit_all: CLIENTS curl processes (WT_NODES_CLIENTS, 1), each a keep-alive stream of its
+# share of the submissions (the i-th to node i % 3)
+CLIENTS=${WT_NODES_CLIENTS:-1}
 submit_all() {
+    k=0
+    while [ $k -lt "$CLIENTS" ]; do : > "$T/cfg.$k"; k=$((k + 1)); done
     while read -r k u; do
-        curl -s -o "$T/out.$k" -w "%{http_code}\n" --max-time 20 --data-binary @"$T/case.$k" "$u/v1/jobs"
-    done < "$T/urls" > "$T/codes"
+        f=$T/cfg.$((k % CLIENTS))
+        [ ! -s "$f" ] || echo next >> "$f"
+        printf 'url = "%s/v1/jobs"\ndata-binary = "@%s/case.%s"\noutput = "%s/out.%s"\nwrite-out = "%%{http_code}\\n"\nmax-time = 20\n' \
+            "$u" "$T" "$k" "$T" "$k" >> "$f"
+    done < "$T/urls"
+    pids=
+    k=0
+    while [ $k -lt "$CLIENTS" ]; do
+        curl -s -K "$T/cfg.$k" > "$T/codes.$k" &
+        pids="$pids $!"
+        k=$((k + 1))
+    done
+    # shellcheck disable=SC2086
+    wait $pids
+    cat "$T"/codes.* > "$T/codes"
 }
 submit_all &
 sub=$!
@@ -103,16 +125,18 @@ wait $sub
 acked=$(grep -c '^20[01]$' "$T/codes")
 # the submissions sent to the killed node failed; every other one is acknowledged
 is "$(grep -vc '^20[01]$' "$T/codes")" "$(grep -c '^000$' "$T/codes")" "every submission is acknowledged or was sent to the dead node"
-for k in $(seq 0 $((N - 1))); do jq -r '.id // empty' "$T/out.$k" 2>/dev/null; done | sort -un > "$T/acked"
+# the ids answered (a 201 or 200 body opens with its id)
+find "$T" -name 'out.*' -exec grep -ho '^{"id":"[0-9]*"' {} + | tr -dc '0-9\n' | sort -un > "$T/acked"
 echo "# $acked of $N submissions acknowledged"
-end=$(( $(date +%s) + 180 ))
+lim=$((180 + N / 20))
+end=$(( $(date +%s) + lim ))
 while :; do
     open=$(pg_sql wt_nodes_db "SELECT count(*) FROM jobs WHERE status IN ('accepted', 'running')")
     [ "$open" = 0 ] && break
     [ "$(date +%s)" -lt "$end" ] || break
     sleep 0.2
 done
-is "$open" 0 "every job left accepted and running (within 180 s)"
+is "$open" 0 "every job left accepted and running (within $lim s)"
 pg_sql wt_nodes_db "SELECT id FROM jobs WHERE status = 'succeeded' ORDER BY id" > "$T/succeeded"
 check "every acknowledged job succeeded" sh -c "comm -23 '$T/acked' '$T/succeeded' | wc -l | grep -qx 0"
 is "$(pg_sql wt_nodes_db "SELECT count(*) FROM jobs WHERE status <> 'succeeded'")" 0 "no job failed or was dismissed"
@@ -121,7 +145,9 @@ is "$(pg_sql wt_nodes_db "SELECT count(*) FROM jobs j LEFT JOIN results r ON r.j
 is "$(pg_sql wt_nodes_db "SELECT count(*) FROM results")" "$(pg_sql wt_nodes_db "SELECT count(*) FROM jobs")" \
     "exactly one result per job"
 expired=$(( $(metric a wtd_store_leases_expired_total) + $(metric b wtd_store_leases_expired_total) ))
-check "the sweeper returned the expired leases ($expired)" test "$expired" -ge 2
+released=$(( $(metric a wtd_store_leases_released_total) + $(metric b wtd_store_leases_released_total) ))
+check "the sweeper returned the paused node's expired lease ($expired)" test "$expired" -ge 1
+check "and the dead node's leases ($expired expired, $released of a node gone)" test $((expired + released)) -ge 2
 reclaimed=$(pg_sql wt_nodes_db "SELECT count(*) FROM jobs WHERE attempts >= 2")
 check "the jobs of the dead and the paused node ran again elsewhere ($reclaimed)" test "$reclaimed" -ge 2
 fenced=$(metric b wtd_store_fenced_total)
@@ -149,10 +175,36 @@ dt=$(( $(now_ms) - t0 ))
 check "node $owner stopped the job within 1 s ($dt ms)" test "$dt" -lt 1000
 is "$(pg_sql wt_nodes_db "SELECT status FROM jobs WHERE id = $id")" dismissed "the job stays dismissed"
 
+# a node killed and restarted under a new name: its session is gone, so its lease goes back
+# at the next sweep, long before the lease (60 s here) would expire
 for n in b d; do
     stop_node $n
     is "$?" 0 "node $n exits 0 on SIGTERM"
 done
+LEASE="--lease 60 --heartbeat 0.5 --sweep 0.3"
+start_node e 1 || not_ok "node e starts"
+id=$(echo "$long" | sed 's/"amplitude": "[^"]*"/"amplitude": "777 Pa"/' | curl -s --data-binary @- "$(node_url e)/v1/jobs" | jq -r .id)
+end=$(( $(date +%s) + 30 ))
+while [ "$(pg_sql wt_nodes_db "SELECT lease_owner FROM jobs WHERE id = $id")" != e ] && [ "$(date +%s)" -lt "$end" ]; do
+    sleep 0.02
+done
+is "$(pg_sql wt_nodes_db "SELECT status || ' ' || lease_owner FROM jobs WHERE id = $id")" "running e" "node e (lease 60 s) runs the long job"
+kill -9 "$PID_e"
+wait "$PID_e" 2>/dev/null
+PID_e=
+start_node f 1 || not_ok "node f (the same machine under a new name) starts"
+end=$(( $(date +%s) + 30 ))
+while [ "$(pg_sql wt_nodes_db "SELECT coalesce(lease_owner, '-') FROM jobs WHERE id = $id")" = e ] && [ "$(date +%s)" -lt "$end" ]; do
+    sleep 0.1
+done
+check "the killed node's lease is returned without waiting for its expiry" \
+    test "$(pg_sql wt_nodes_db "SELECT coalesce(lease_owner, '-') FROM jobs WHERE id = $id")" != e
+check "counted as a lease of a node gone" test "$(metric f wtd_store_leases_released_total)" -ge 1
+check "and logged" grep -q "leases of nodes gone returned" "$T/node-f.log"
+curl -s -o /dev/null -X DELETE "$(node_url f)/v1/jobs/$id"
+
+stop_node f
+is "$?" 0 "node f exits 0 on SIGTERM"
 is "$(pg_sql wt_nodes_db "SELECT count(*) FROM jobs WHERE status = 'running'")" 0 "no lease is left held"
 if grep -q 'runtime error\|ERROR: AddressSanitizer' "$T"/node-*.log; then not_ok "the sanitizers found nothing"; fi
 pg_stop
