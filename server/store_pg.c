@@ -71,6 +71,9 @@ typedef struct pg_store {
     long released;      /* leases of nodes gone, returned by the sweeper */
     int notify_work;    /* writer thread: the open transaction added accepted work */
     wtd_store_listener lis;
+    int lis_busy;       /* the listener thread is using a copy of lis (callbacks may run) */
+    unsigned lis_gen, lis_copy_gen; /* lis changes; the change the copy in use was taken at */
+    pthread_cond_t lis_idle;
     pthread_mutex_t rmu;
     pthread_cond_t rfree;
     rconn *free_readers;
@@ -801,6 +804,8 @@ static void *listener_main(void *arg)
     pthread_mutex_lock(&s->q.mu);
     while (!s->q.stopping) {
         wtd_store_listener l = s->lis;
+        s->lis_copy_gen = s->lis_gen;
+        s->lis_busy = 1; /* until the lock is taken again: pg_set_listener waits for it */
         pthread_mutex_unlock(&s->q.mu);
         double now = wtd_mono_s();
         int work = 0;
@@ -828,6 +833,8 @@ static void *listener_main(void *arg)
         }
         if (work && l.wake) l.wake(l.user);
         pthread_mutex_lock(&s->q.mu);
+        s->lis_busy = 0;
+        pthread_cond_broadcast(&s->lis_idle);
     }
     pthread_mutex_unlock(&s->q.mu);
     PQfinish(c);
@@ -838,7 +845,11 @@ static void pg_set_listener(wtd_store *base, const wtd_store_listener *l)
 {
     pg_store *s = (pg_store *)base;
     pthread_mutex_lock(&s->q.mu);
+    /* a callback of the listener in use may still run: once this returns, none of the old
+     * listener's runs any more, so that its user (the job queue) can be freed */
     s->lis = *l;
+    unsigned gen = ++s->lis_gen;
+    while (s->lis_busy && s->lis_copy_gen != gen) pthread_cond_wait(&s->lis_idle, &s->q.mu);
     pthread_mutex_unlock(&s->q.mu);
 }
 
@@ -872,6 +883,7 @@ static wtd_rc pg_open(const wtd_store_config *cfg, wtd_store **out, wtd_err *e)
     snprintf(s->conninfo, sizeof s->conninfo, "%s", !strcmp(p, "postgresql:") || !strcmp(p, "postgres:") ? "" : p);
     num(s->lease_ms, (long long)(cfg->lease_s * 1000 + 0.5));
     wtd_wqueue_init(&s->q, s->cfg.batch_max, s->cfg.pending_max);
+    pthread_cond_init(&s->lis_idle, NULL);
     pthread_mutex_init(&s->rmu, NULL);
     pthread_cond_init(&s->rfree, NULL);
     wtd_rc rc = (s->w = connect_to(s, e)) ? migrate(s->w, &s->version, e) : (e ? e->rc : WTD_EUNAVAILABLE);
@@ -929,6 +941,7 @@ static void pg_close(wtd_store *base)
         free(r);
     }
     wtd_wqueue_destroy(&s->q);
+    pthread_cond_destroy(&s->lis_idle);
     pthread_mutex_destroy(&s->rmu);
     pthread_cond_destroy(&s->rfree);
     free(s);

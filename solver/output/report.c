@@ -22,13 +22,14 @@
  */
 #include "report.h"
 #include "bleed_schedule.h"
+#include "vtk_view.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-const char *const wt_format_names[] = {"json", "csv", "vtk", "stl", "pulse", "biogears", NULL};
+const char *const wt_format_names[] = {"json", "csv", "vtk", "stl", "pulse", "biogears", "tar", NULL};
 
 const char *wt_format_media_type(wt_format f)
 {
@@ -39,6 +40,7 @@ const char *wt_format_media_type(wt_format f)
     case WT_FMT_CSV: return "text/csv";
     case WT_FMT_VTK: return "application/octet-stream";
     case WT_FMT_STL: return "model/stl";
+    case WT_FMT_TAR: return "application/x-tar";
     default: return "application/octet-stream";
     }
 }
@@ -116,8 +118,11 @@ static void sb_printf(sbuf *b, const char *fmt, ...)
 
 static void sb_number(sbuf *b, json_t *v)
 {
-    if (json_is_number(v))
-        sb_printf(b, "%.10g", json_number_value(v));
+    char t[32];
+    if (json_is_integer(v))
+        sb_printf(b, "%" JSON_INTEGER_FORMAT, json_integer_value(v));
+    else if (json_is_real(v) && wt_real_text(json_real_value(v), WT_REAL_SHORTEST, t) > 0)
+        sb_printf(b, "%s", t);
     else if (json_is_string(v))
         sb_printf(b, "%s", json_string_value(v));
 }
@@ -265,18 +270,7 @@ static void tube_free(tube *t)
     free(t->tri);
 }
 
-static int vec3_of(json_t *a, double v[3])
-{
-    if (!is_vec3(a)) return 0;
-    for (size_t i = 0; i < 3; i++) {
-        json_t *e = json_array_get(a, i);
-        if (!json_is_number(e)) return 0;
-        v[i] = json_number_value(e);
-    }
-    return 1;
-}
 
-static double num_or(json_t *v, double dflt) { return json_is_number(v) ? json_number_value(v) : dflt; }
 static double finite_or(double x, double dflt) { return isfinite(x) ? x : dflt; }
 
 void wt__tube_src_free(wt_tube_src *v)
@@ -342,33 +336,6 @@ wt_status wt__tube_src_typed(const wt_tract *t, const wt_strain_out *so, wt_tube
 
 /* The tube of a stored document's tract section (and the strain section's largest principal
  * wall strain when the document has it). */
-static wt_status tube_src_json(json_t *result, json_t *sec, wt_tube_src *v, wt_error *err)
-{
-    json_t *c = json_object_get(sec, "centerline_m"), *rp = json_object_get(sec, "r_permanent_m"),
-           *rt = json_object_get(sec, "r_temporary_max_m"), *tg = json_object_get(sec, "tangent"),
-           *nm = json_object_get(sec, "normal"), *sm = json_object_get(sec, "s_m");
-    size_t n = json_array_size(c);
-    if (n < 2 || json_array_size(rp) != n || json_array_size(tg) != n || json_array_size(nm) != n ||
-        json_array_size(sm) != n || json_array_size(rt) != n)
-        return tube_too_short(err);
-    wt_status s = tube_src_alloc(v, n, err);
-    if (s != WT_OK) return s;
-    json_t *eps = NULL, *strain = json_object_get(result, "strain");
-    if (strain) eps = json_object_get(strain, "wall_max_principal_over_time");
-    v->has_eps = eps && json_array_size(eps) == n;
-    for (size_t k = 0; k < n; k++) {
-        if (!vec3_of(json_array_get(c, k), v->c + 3 * k) || !vec3_of(json_array_get(tg, k), v->T + 3 * k) ||
-            !vec3_of(json_array_get(nm, k), v->N + 3 * k)) {
-            wt__tube_src_free(v);
-            return tube_station_bad(k, err);
-        }
-        v->rp[k] = num_or(json_array_get(rp, k), 0.0);
-        v->rt[k] = num_or(json_array_get(rt, k), 0.0);
-        v->s[k] = num_or(json_array_get(sm, k), 0.0);
-        v->eps[k] = v->has_eps ? num_or(json_array_get(eps, k), 0.0) : 0.0;
-    }
-    return WT_OK;
-}
 
 static wt_status tube_build(const wt_tube_src *v, tube *t, wt_error *err)
 {
@@ -595,7 +562,7 @@ wt_status wt__export_write(const wt_export_src *src, wt_format f, char **buf, si
     wt_status s = WT_OK;
     switch (f) {
     case WT_FMT_JSON: {
-        char *t = json_dumps(src->sec, JSON_INDENT(1) | JSON_REAL_PRECISION(12));
+        char *t = wt_json_text(src->sec, WT_JSON_INDENT(2), WT_REAL_SHORTEST, NULL);
         if (!t) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
         *buf = t;
         *len = strlen(t);
@@ -628,6 +595,81 @@ wt_status wt__export_write(const wt_export_src *src, wt_format f, char **buf, si
     return WT_OK;
 }
 
+/* tract.vtk, tract.stl, strain.vtk from the typed views (vtk_view.h). */
+static wt_status export_tube(json_t *result, const char *section, wt_format f, char **buf, size_t *len, wt_error *err)
+{
+    wt__tract_view tv;
+    wt_status s = wt__tract_view_read(result, &tv, err);
+    if (s != WT_OK) return s;
+    if (!strcmp(section, "strain")) {
+        wt__strain_view sv;
+        s = wt__strain_view_read(result, &tv, &sv, err);
+        if (s == WT_OK) *buf = wt__vtk_strain_text(&tv, &sv, len);
+        wt__strain_view_free(&sv);
+    } else {
+        *buf = f == WT_FMT_STL ? wt__stl_tract_text(&tv, len) : wt__vtk_tract_text(&tv, len);
+    }
+    wt__tract_view_free(&tv);
+    if (s == WT_OK && !*buf) s = wt_error_set(err, WT_ENOMEM, "", "out of memory");
+    return s;
+}
+
+/* The files of an archive format: the cavity (tract) or projectile (trajectory) time series. */
+static wt_status export_files(json_t *result, const char *section, wt__file_fn each, void *ctx, wt_error *err)
+{
+    wt_status s;
+    if (!strcmp(section, "tract")) {
+        wt__tract_view tv;
+        s = wt__tract_view_read(result, &tv, err);
+        if (s == WT_OK) s = wt__vtk_cavity_series(&tv, each, ctx, err);
+        wt__tract_view_free(&tv);
+    } else {
+        wt__motion_view mv;
+        s = wt__motion_view_read(result, &mv, err);
+        if (s == WT_OK) s = wt__vtk_projectile_series(&mv, each, ctx, err);
+        wt__motion_view_free(&mv);
+    }
+    return s;
+}
+
+int wt__report_has_data(json_t *result, const char *section, wt_format f)
+{
+    wt_error err;
+    wt_error_clear(&err);
+    int has = 0;
+    if ((f == WT_FMT_VTK || f == WT_FMT_STL) && (!strcmp(section, "tract") || !strcmp(section, "strain"))) {
+        wt__tract_view tv;
+        wt__strain_view sv = {0};
+        has = wt__tract_view_read(result, &tv, &err) == WT_OK;
+        if (has && !strcmp(section, "strain")) has = wt__strain_view_read(result, &tv, &sv, &err) == WT_OK;
+        wt__strain_view_free(&sv);
+        wt__tract_view_free(&tv);
+    } else if (f != WT_FMT_TAR) {
+        char *buf = NULL;
+        size_t len;
+        has = wt_report_export(result, section, f, &buf, &len, &err) == WT_OK;
+        free(buf);
+    } else if (!strcmp(section, "tract")) {
+        wt__tract_view tv;
+        if (wt__tract_view_read(result, &tv, &err) == WT_OK) has = tv.ntau > 0 && tv.tp;
+        wt__tract_view_free(&tv);
+    } else if (!strcmp(section, "trajectory")) {
+        wt__motion_view mv;
+        has = wt__motion_view_read(result, &mv, &err) == WT_OK;
+        wt__motion_view_free(&mv);
+    }
+    return has;
+}
+
+wt_status wt_report_files(json_t *result, const char *section, wt_format f,
+                          int (*each)(void *ctx, const char *name, const char *data, size_t len), void *ctx, wt_error *err)
+{
+    wt_status s = wt__export_check(section, f, json_object_get(result, section) != NULL, err);
+    if (s == WT_OK && f != WT_FMT_TAR)
+        s = wt_error_set(err, WT_EUNSUPPORTED, "", "format '%s' is one file, not an archive", wt_format_names[f]);
+    return s == WT_OK ? export_files(result, section, each, ctx, err) : s;
+}
+
 /* A stored document: its one reader fills the views the tube and bleeding writers take. */
 wt_status wt_report_export(json_t *result, const char *section, wt_format f, char **buf, size_t *len,
                            wt_error *err)
@@ -637,15 +679,27 @@ wt_status wt_report_export(json_t *result, const char *section, wt_format f, cha
     json_t *sec = json_object_get(result, section);
     wt_status s = wt__export_check(section, f, sec != NULL, err);
     if (s != WT_OK) return s;
+    /* the tract's tube, the strain's offset cylinders and the time series: from their typed
+     * views of the whole result (vtk_view.h), since they join sections */
+    const wt_section *row = wt_section_find(section);
+    int is_tube = row == wt_section_at(WT_SECTION_TRACT) || row == wt_section_at(WT_SECTION_STRAIN);
+    if (((f == WT_FMT_VTK || f == WT_FMT_STL) && is_tube)) return export_tube(result, section, f, buf, len, err);
+    if (f == WT_FMT_TAR) {
+        wt__tar t = {0};
+        s = export_files(result, section, wt__tar_add, &t, err);
+        if (s == WT_OK && wt__tar_finish(&t) != 0) s = wt_error_set(err, WT_ENOMEM, "", "out of memory");
+        if (s != WT_OK) {
+            free(t.p);
+            return s;
+        }
+        *buf = t.p;
+        *len = t.len;
+        return WT_OK;
+    }
     wt_export_src src = {sec, section, NULL, NULL, NULL};
     wt_tube_src ts = {0};
     wt_bleed_src bleed = {0};
-    if (f == WT_FMT_VTK || f == WT_FMT_STL) {
-        if (wt_section_find(section) == wt_section_at(WT_SECTION_TRACT)) {
-            if ((s = tube_src_json(result, sec, &ts, err)) != WT_OK) return s;
-            src.tube = &ts;
-        }
-    } else if (f == WT_FMT_PULSE || f == WT_FMT_BIOGEARS) {
+    if (f == WT_FMT_PULSE || f == WT_FMT_BIOGEARS) {
         if ((s = wt__bleed_src_json(sec, &bleed, err)) != WT_OK) return s;
         src.bleed = &bleed;
     }

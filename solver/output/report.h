@@ -11,6 +11,7 @@
 #include <jansson.h>
 #include <stddef.h>
 
+#include <wt/jsontext.h>
 #include <wt/result.h>
 
 #include <wt/base.h>
@@ -29,6 +30,16 @@ json_t *wt__json_vec3(wt_vec3 v);
 json_t *wt__json_mat3(const double m[3][3]);
 /* A real, or null when not finite. */
 json_t *wt__json_number(double x);
+
+/* Nonzero when wt_report_export of result's section in format f (offered by the section)
+ * would answer with data; the tube and series formats are checked on their views without
+ * being written (a time series is megabytes): what the job's links list. */
+int wt__report_has_data(json_t *result, const char *section, wt_format f);
+
+struct wt_body;
+/* The body section's "surface": {"vertices_m": [[x, y, z], ...] (body frame), "triangles":
+ * [[i, j, k], ...]} (outward), or null (solver/output/body_surface.c). */
+json_t *wt__body_surface_json(const struct wt_body *b);
 
 /* The tract's tube (VTK, STL): per station the arc length, permanent and largest temporary
  * radius, the largest principal wall strain (has_eps), the centreline point, tangent and normal

@@ -43,6 +43,13 @@ wt_status wt_result_export(const wt_result *r, const char *section, wt_format f,
     wt_bleed_src bleed;
     wt_traj own;
     wt__traj_init(&own);
+    if ((f == WT_FMT_VTK && (id == WT_SECTION_TRACT || id == WT_SECTION_STRAIN)) || (f == WT_FMT_STL && id == WT_SECTION_TRACT) ||
+        f == WT_FMT_TAR) {
+        /* the tube, the offset cylinders and the time series join sections: written from the
+         * views of the document (vtk_view.h), the bytes of wt_report_export by construction */
+        json_t *doc = wt_result_json(r);
+        return doc ? wt_report_export(doc, section, f, buf, len, err) : wt_error_set(err, WT_ENOMEM, "", "out of memory");
+    }
     if (f == WT_FMT_JSON || f == WT_FMT_CSV) {
         json_t *doc = wt_result_json(r);
         if (!doc) return wt_error_set(err, WT_ENOMEM, "", "out of memory");

@@ -78,7 +78,11 @@ sed "s/\"samples\": $N, \"seed\": 4/\"samples\": 1000000, \"seed\": 8/" "$T/s.js
 code=$(http POST /v1/studies -H 'Content-Type: application/json' --data-binary @"$T/big.json")
 is "$code" 201 "a 1,000,000-member study is accepted"
 rss=$(ps -o rss= -p "$WTD_PID")
-check "... and expanded lazily: wtd's resident memory ${rss} KiB < 100 MiB" [ "$rss" -lt 102400 ]
+case ${WT_BUILD:-} in
+*asan*) # AddressSanitizer's shadow memory and its 256 MiB quarantine of freed blocks are resident too
+    ok "... and expanded lazily # SKIP resident memory (${rss} KiB) is AddressSanitizer's as much as wtd's" ;;
+*) check "... and expanded lazily: wtd's resident memory ${rss} KiB < 100 MiB" [ "$rss" -lt 102400 ] ;;
+esac
 sleep 1
 code=$(http DELETE /v1/studies/2)
 is "$code:$(jq -r .status "$T/body")" 200:dismissed "DELETE /v1/studies/2: dismissed"
@@ -179,7 +183,7 @@ check "wtclient.py submit_study(idempotency_key=): the key's study again; 422 fo
 is "$(wait_study "$sep" 60)" succeeded "the separated grid's study succeeds"
 curl -s "$URL/v1/studies/$sep/analysis" > "$T/sep.out"
 check "... its v50 is fit none, complete separation, with the bracket, the variable and the event" \
-  jq -e '.analyses[0] | .fit == "none" and .separation == "complete" and (.bracket_mps | length) == 2 and .variable == "/impact/velocity" and .perforated.outcomes == ["perforated"]' "$T/sep.out"
+  jq -e '.analyses[0] | .fit == "none" and .separation == "complete" and (.bracket_mps | length) == 2 and .variable == "/impact/velocity" and .perforated == ["perforated"]' "$T/sep.out"
 # a second node on the shared store, started while the first expands a study, leaves the
 # study's expansion to the holder of its lease: every member is submitted once
 if [ "$WT_STORE" = postgresql ]; then
