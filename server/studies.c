@@ -97,7 +97,11 @@ static void member_committed(wtd_op *op)
 {
     member_op *m = (member_op *)op;
     wtd_studies *st = m->st;
-    int ok = op->err.rc == WTD_OK;
+    /* WTD_EXISTING: the member's job was submitted before (by another node's expander, or by
+     * this node before a restart); its id is in the op, and the job waits in the store, where
+     * the workers that claim from it find it, so it is mapped but not queued here */
+    int existing = op->err.rc == WTD_EXISTING;
+    int ok = op->err.rc == WTD_OK || existing;
     pthread_mutex_lock(&st->mu);
     if (ok && map_put(st, m->op.job_id, m->a, m->member) != 0)
         fprintf(stderr, "wtd: study %lld member %zu: out of memory; its whole result will be stored\n", (long long)m->a->id, m->member);
@@ -105,7 +109,9 @@ static void member_committed(wtd_op *op)
     st->inflight--;
     pthread_cond_broadcast(&st->wake);
     pthread_mutex_unlock(&st->mu);
-    if (!ok) {
+    if (existing) {
+        wtd_jobs_release(st->jobs);
+    } else if (!ok) {
         fprintf(stderr, "wtd: study %lld member %zu: not submitted (%s): %s; it is submitted again at the next start\n",
                 (long long)m->a->id, m->member, wtd_rc_name(op->err.rc), op->err.msg);
         wtd_jobs_release(st->jobs);
