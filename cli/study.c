@@ -162,6 +162,7 @@ static int run_pool(runner *r, int workers)
 {
     pthread_t th[MAX_WORKERS];
     int started = 0;
+    write_ready(r); /* the rows a resumed table holds already: the window starts after them */
     for (; started < workers; started++)
         if (pthread_create(&th[started], NULL, worker, r) != 0) break;
     if (!started) worker(r);
