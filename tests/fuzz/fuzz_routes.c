@@ -175,6 +175,18 @@ static void parse_request(char *text, size_t size, wtd_req *req, conn *c)
     req->body_len = body ? size - (size_t)(body - text) : 0;
 }
 
+/* A streamed body (a study's table) read to its end, as the HTTP layer sends it, then released. */
+static void drain_stream(wtd_resp *r)
+{
+    if (!r->stream) return;
+    char buf[64 * 1024];
+    long n;
+    while ((n = r->stream->read(r->stream, buf, sizeof buf)) > 0)
+        if ((size_t)n > sizeof buf) fuzz_fail("a stream read of %ld bytes into %zu", n, sizeof buf);
+    r->stream->release(r->stream);
+    r->stream = NULL;
+}
+
 static void check_resp(const wtd_resp *r)
 {
     if (r->status < 100 || r->status > 599) fuzz_fail("status %d", r->status);
@@ -209,6 +221,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         wtd_route_written(&app, &req, &resp);
     }
     check_resp(&resp);
+    drain_stream(&resp);
     if (verbose)
         fprintf(stderr, "%d %s -> %d %.100s\n", (int)req.method, req.path, resp.status, resp.body ? resp.body : "");
     wtd_route_end(&app, &req);
