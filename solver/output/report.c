@@ -1,22 +1,14 @@
-/* report.c - result-section builders and exports (see report.h). The tract's tube and the
- * trajectory's path are written from typed views (wt_tube_src, the trajectory record), filled
- * from the stage results by result_export.c or read here from a stored document; CSV and the
- * path VTK of a stored document are written from the section object.
+/* report.c - result-section builders and exports (see report.h). The tract's tube, the strain's
+ * offset cylinders and the time series are written from the views of vtk_view.h, read from the
+ * result document; the trajectory's path from its record (filled from the stage results by
+ * result_export.c); CSV and the path VTK of a stored document from the section object.
  *
  * CSV: the equal-length arrays of a section become columns (a series of 3-vectors becomes
  * three columns, "position_m" -> "position_x_m", "position_y_m", "position_z_m"); scalar
  * members are written first as "# key = value" comment lines.
  *
- * Tract (section "tract", from its centreline, frames and radii; the strain section's largest
- * principal wall strain when the result has one):
- *   VTK: legacy VTK, file version 3.0, ASCII POLYDATA: the permanent cavity as a closed tube of
- *     triangles (TRACT_RING points per station, the ends closed by fans to the centreline end
- *     points, counter-clockwise seen from outside), the centreline as one LINES cell; POINT_DATA
- *     s_m, r_permanent_m, r_temporary_max_m, max_principal_strain (when known) and NORMALS (the
- *     outward radial direction on the tube, the path tangent on the centreline).
- *   STL: ASCII STL of the same closed tube, facet normals from the vertex order (outward).
- *   The tube radius is the permanent radius, floored at 1e-3 of its largest value so that no
- *   triangle is degenerate where the cavity closes.
+ * Tract and strain (tract.vtk, tract.stl, strain.vtk, tract.tar): the writers of vtk_export.c
+ *   on the views of vtk_view.h.
  * Bleeding (section "bleeding"): the Pulse and BioGears scenarios of solver/output/export_pulse.c and
  * export_biogears.c.
  */
@@ -245,223 +237,6 @@ static wt_status export_vtk_polyline(json_t *sec, const char *section, sbuf *b, 
     return WT_OK;
 }
 
-/* ---- tract: VTK and STL -------------------------------------------------------------------- */
-
-#define TRACT_RING 24
-
-typedef struct tube {
-    size_t n, m;         /* stations, points per ring */
-    double *x;           /* (n m + n) x 3 points: rings, then the centreline */
-    double *nrm;         /* normals, same layout */
-    double *rp, *rt, *sm, *eps; /* per station */
-    int has_eps;
-    size_t ntri;
-    unsigned (*tri)[3];
-} tube;
-
-static void tube_free(tube *t)
-{
-    free(t->x);
-    free(t->nrm);
-    free(t->rp);
-    free(t->rt);
-    free(t->sm);
-    free(t->eps);
-    free(t->tri);
-}
-
-
-static double finite_or(double x, double dflt) { return isfinite(x) ? x : dflt; }
-
-void wt__tube_src_free(wt_tube_src *v)
-{
-    free(v->buf);
-    memset(v, 0, sizeof *v);
-}
-
-static wt_status tube_src_alloc(wt_tube_src *v, size_t n, wt_error *err)
-{
-    memset(v, 0, sizeof *v);
-    v->buf = malloc(13 * (n ? n : 1) * sizeof *v->buf);
-    if (!v->buf) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
-    v->n = n;
-    v->s = v->buf;
-    v->rp = v->s + n;
-    v->rt = v->rp + n;
-    v->eps = v->rt + n;
-    v->c = v->eps + n;
-    v->T = v->c + 3 * n;
-    v->N = v->T + 3 * n;
-    return WT_OK;
-}
-
-static wt_status tube_too_short(wt_error *err)
-{
-    return wt_error_set(err, WT_ENODATA, "", "the tract section has no tube to export (fewer than 2 stations)");
-}
-
-static wt_status tube_station_bad(size_t k, wt_error *err)
-{
-    return wt_error_set(err, WT_EPARSE, "", "tract station %zu lacks its centreline point or frame", k);
-}
-
-static int vec3_finite(wt_vec3 a, double *out)
-{
-    out[0] = a.x, out[1] = a.y, out[2] = a.z;
-    return isfinite(a.x) && isfinite(a.y) && isfinite(a.z);
-}
-
-/* The tube of the tract stage's typed results: a number that is not finite counts as the
- * document's null (0; a frame without it is refused), as the reader of stored documents does. */
-wt_status wt__tube_src_typed(const wt_tract *t, const wt_strain_out *so, wt_tube_src *v, wt_error *err)
-{
-    size_t n = t->n;
-    if (n < 2) return tube_too_short(err);
-    wt_status s = tube_src_alloc(v, n, err);
-    if (s != WT_OK) return s;
-    v->has_eps = so && so->n == n;
-    for (size_t k = 0; k < n; k++) {
-        const wt_tract_station *S = &t->st[k];
-        v->s[k] = finite_or(S->s, 0.0);
-        v->rp[k] = finite_or(S->r_perm, 0.0);
-        v->rt[k] = finite_or(S->r_tmax, 0.0);
-        v->eps[k] = v->has_eps && so->wall.valid[k] ? finite_or(so->wall.max_over_time[k], 0.0) : 0.0;
-        if (!vec3_finite(S->c, v->c + 3 * k) || !vec3_finite(S->T, v->T + 3 * k) || !vec3_finite(S->N, v->N + 3 * k)) {
-            wt__tube_src_free(v);
-            return tube_station_bad(k, err);
-        }
-    }
-    return WT_OK;
-}
-
-/* The tube of a stored document's tract section (and the strain section's largest principal
- * wall strain when the document has it). */
-
-static wt_status tube_build(const wt_tube_src *v, tube *t, wt_error *err)
-{
-    memset(t, 0, sizeof *t);
-    size_t n = v->n;
-    t->has_eps = v->has_eps;
-    size_t m = TRACT_RING, np = n * m + n;
-    t->n = n;
-    t->m = m;
-    t->ntri = 2 * m * (n - 1) + 2 * m;
-    t->x = malloc(3 * np * sizeof *t->x);
-    t->nrm = malloc(3 * np * sizeof *t->nrm);
-    t->rp = malloc(n * sizeof(double));
-    t->rt = malloc(n * sizeof(double));
-    t->sm = malloc(n * sizeof(double));
-    t->eps = malloc(n * sizeof(double));
-    t->tri = malloc(t->ntri * sizeof *t->tri);
-    if (!t->x || !t->nrm || !t->rp || !t->rt || !t->sm || !t->eps || !t->tri) {
-        tube_free(t);
-        return wt_error_set(err, WT_ENOMEM, "", "out of memory");
-    }
-    double rmax = 0;
-    for (size_t k = 0; k < n; k++) rmax = fmax(rmax, v->rp[k]);
-    double floor_r = rmax > 0 ? 1e-3 * rmax : 1e-9;
-    for (size_t k = 0; k < n; k++) {
-        const double *ck = v->c + 3 * k, *T = v->T + 3 * k, *N = v->N + 3 * k;
-        double B[3] = {T[1] * N[2] - T[2] * N[1], T[2] * N[0] - T[0] * N[2], T[0] * N[1] - T[1] * N[0]};
-        t->rp[k] = v->rp[k];
-        t->rt[k] = v->rt[k];
-        t->sm[k] = v->s[k];
-        t->eps[k] = v->eps[k];
-        double r = fmax(t->rp[k], floor_r);
-        for (size_t j = 0; j < m; j++) {
-            double ph = 2.0 * M_PI * (double)j / (double)m, cs = cos(ph), sn = sin(ph);
-            for (int d = 0; d < 3; d++) {
-                double dir = cs * N[d] + sn * B[d];
-                t->x[3 * (k * m + j) + d] = ck[d] + r * dir;
-                t->nrm[3 * (k * m + j) + d] = dir;
-            }
-        }
-        for (int d = 0; d < 3; d++) {
-            t->x[3 * (n * m + k) + d] = ck[d];
-            t->nrm[3 * (n * m + k) + d] = T[d];
-        }
-    }
-    size_t q = 0;
-    for (size_t k = 0; k + 1 < n; k++)
-        for (size_t j = 0; j < m; j++) {
-            unsigned a = (unsigned)(k * m + j), b = (unsigned)(k * m + (j + 1) % m);
-            unsigned c2 = (unsigned)((k + 1) * m + j), d2 = (unsigned)((k + 1) * m + (j + 1) % m);
-            t->tri[q][0] = a, t->tri[q][1] = b, t->tri[q][2] = c2, q++;
-            t->tri[q][0] = b, t->tri[q][1] = d2, t->tri[q][2] = c2, q++;
-        }
-    unsigned c0 = (unsigned)(n * m), c1 = (unsigned)(n * m + n - 1);
-    for (size_t j = 0; j < m; j++) {
-        unsigned a = (unsigned)j, b = (unsigned)((j + 1) % m);
-        t->tri[q][0] = c0, t->tri[q][1] = b, t->tri[q][2] = a, q++;
-        unsigned a2 = (unsigned)((n - 1) * m + j), b2 = (unsigned)((n - 1) * m + (j + 1) % m);
-        t->tri[q][0] = c1, t->tri[q][1] = a2, t->tri[q][2] = b2, q++;
-    }
-    return WT_OK;
-}
-
-static void vtk_scalars(sbuf *b, const tube *t, const char *name, const double *v)
-{
-    sb_printf(b, "SCALARS %s double 1\nLOOKUP_TABLE default\n", name);
-    for (size_t k = 0; k < t->n; k++)
-        for (size_t j = 0; j < t->m; j++) sb_printf(b, "%.10g\n", v[k]);
-    for (size_t k = 0; k < t->n; k++) sb_printf(b, "%.10g\n", v[k]);
-}
-
-static wt_status export_vtk(const wt_tube_src *v, sbuf *b, wt_error *err)
-{
-    tube t;
-    wt_status s = tube_build(v, &t, err);
-    if (s != WT_OK) return s;
-    size_t np = t.n * t.m + t.n;
-    sb_printf(b, "# vtk DataFile Version 3.0\nwoundtract tract: permanent cavity surface and centreline\nASCII\n"
-                 "DATASET POLYDATA\nPOINTS %zu double\n", np);
-    for (size_t i = 0; i < np; i++) sb_printf(b, "%.10g %.10g %.10g\n", t.x[3 * i], t.x[3 * i + 1], t.x[3 * i + 2]);
-    sb_printf(b, "POLYGONS %zu %zu\n", t.ntri, 4 * t.ntri);
-    for (size_t i = 0; i < t.ntri; i++) sb_printf(b, "3 %u %u %u\n", t.tri[i][0], t.tri[i][1], t.tri[i][2]);
-    sb_printf(b, "LINES 1 %zu\n%zu", t.n + 1, t.n);
-    for (size_t k = 0; k < t.n; k++) sb_printf(b, " %zu", t.n * t.m + k);
-    sb_printf(b, "\nPOINT_DATA %zu\n", np);
-    vtk_scalars(b, &t, "s_m", t.sm);
-    vtk_scalars(b, &t, "r_permanent_m", t.rp);
-    vtk_scalars(b, &t, "r_temporary_max_m", t.rt);
-    if (t.has_eps) vtk_scalars(b, &t, "max_principal_strain", t.eps);
-    sb_printf(b, "NORMALS normals double\n");
-    for (size_t i = 0; i < np; i++)
-        sb_printf(b, "%.10g %.10g %.10g\n", t.nrm[3 * i], t.nrm[3 * i + 1], t.nrm[3 * i + 2]);
-    tube_free(&t);
-    return WT_OK;
-}
-
-static wt_status export_stl(const wt_tube_src *src, sbuf *b, wt_error *err)
-{
-    tube t;
-    wt_status s = tube_build(src, &t, err);
-    if (s != WT_OK) return s;
-    sb_printf(b, "solid woundtract_tract\n");
-    for (size_t i = 0; i < t.ntri; i++) {
-        const double *p0 = t.x + 3 * t.tri[i][0], *p1 = t.x + 3 * t.tri[i][1], *p2 = t.x + 3 * t.tri[i][2];
-        double u[3], v[3], nn[3];
-        for (int d = 0; d < 3; d++) {
-            u[d] = p1[d] - p0[d];
-            v[d] = p2[d] - p0[d];
-        }
-        nn[0] = u[1] * v[2] - u[2] * v[1];
-        nn[1] = u[2] * v[0] - u[0] * v[2];
-        nn[2] = u[0] * v[1] - u[1] * v[0];
-        double L = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
-        for (int d = 0; d < 3; d++) nn[d] = L > 0 ? nn[d] / L : 0;
-        sb_printf(b, "  facet normal %.9g %.9g %.9g\n    outer loop\n", nn[0], nn[1], nn[2]);
-        for (int k = 0; k < 3; k++) {
-            const double *p = t.x + 3 * t.tri[i][k];
-            sb_printf(b, "      vertex %.10g %.10g %.10g\n", p[0], p[1], p[2]);
-        }
-        sb_printf(b, "    endloop\n  endfacet\n");
-    }
-    sb_printf(b, "endsolid woundtract_tract\n");
-    tube_free(&t);
-    return WT_OK;
-}
-
 /* ---- the trajectory's path, from the record ------------------------------------------------- */
 
 /* A component as the document's reader sees it: null (not finite) reads as 0. */
@@ -571,13 +346,10 @@ wt_status wt__export_write(const wt_export_src *src, wt_format f, char **buf, si
     case WT_FMT_CSV: s = export_csv(src->sec, &b, err); break;
     /* the tract's VTK is the tube surface with its centre line; the trajectory's its path */
     case WT_FMT_VTK:
-        s = src->tube     ? export_vtk(src->tube, &b, err)
-            : src->traj   ? export_vtk_traj(src->traj, &b, err)
-                          : export_vtk_polyline(src->sec, src->section, &b, err);
+        s = src->traj ? export_vtk_traj(src->traj, &b, err) : export_vtk_polyline(src->sec, src->section, &b, err);
         break;
     case WT_FMT_STL:
-        s = src->tube ? export_stl(src->tube, &b, err)
-                      : wt_error_set(err, WT_EUNSUPPORTED, "", "the '%s' section has no surface to write as STL", src->section);
+        s = wt_error_set(err, WT_EUNSUPPORTED, "", "the '%s' section has no surface to write as STL", src->section);
         break;
     case WT_FMT_PULSE:
     case WT_FMT_BIOGEARS:
@@ -696,15 +468,13 @@ wt_status wt_report_export(json_t *result, const char *section, wt_format f, cha
         *len = t.len;
         return WT_OK;
     }
-    wt_export_src src = {sec, section, NULL, NULL, NULL};
-    wt_tube_src ts = {0};
+    wt_export_src src = {sec, section, NULL, NULL};
     wt_bleed_src bleed = {0};
     if (f == WT_FMT_PULSE || f == WT_FMT_BIOGEARS) {
         if ((s = wt__bleed_src_json(sec, &bleed, err)) != WT_OK) return s;
         src.bleed = &bleed;
     }
     s = wt__export_write(&src, f, buf, len, err);
-    wt__tube_src_free(&ts);
     wt__bleed_src_free(&bleed);
     return s;
 }

@@ -41,28 +41,12 @@ struct wt_body;
  * [[i, j, k], ...]} (outward), or null (solver/output/body_surface.c). */
 json_t *wt__body_surface_json(const struct wt_body *b);
 
-/* The tract's tube (VTK, STL): per station the arc length, permanent and largest temporary
- * radius, the largest principal wall strain (has_eps), the centreline point, tangent and normal
- * (3 numbers each), in one owned buffer. Filled from the tract stage's typed results or read
- * from a stored document's tract (and strain) sections. */
-typedef struct wt_tube_src {
-    size_t n;
-    double *s, *rp, *rt, *eps, *c, *T, *N;
-    int has_eps;
-    double *buf;
-} wt_tube_src;
-/* so may be NULL. Errors: WT_ENODATA (fewer than 2 stations), WT_EPARSE (a station without its
- * point or frame), WT_ENOMEM. */
-wt_status wt__tube_src_typed(const wt_tract *t, const wt_strain_out *so, wt_tube_src *v, wt_error *err);
-void wt__tube_src_free(wt_tube_src *v);
-
 /* What one export is written from: the section object (JSON, CSV), and the typed views of the
- * formats that have them (each NULL when not given: tube for the tract's VTK and STL, traj for
- * the trajectory's VTK, bleed for Pulse and BioGears). */
+ * formats that have them (each NULL when not given: traj for the trajectory's VTK, bleed for
+ * Pulse and BioGears; the tract's tube and the time series take the views of vtk_view.h). */
 typedef struct wt_export_src {
     json_t *sec;
     const char *section;
-    const wt_tube_src *tube;
     const wt_traj *traj;
     const wt_bleed_src *bleed;
 } wt_export_src;

@@ -1,9 +1,8 @@
-/* result_export.c - wt_result_export(): a section of a result in one of its formats, written
- * from the result's typed stage results (result_data.h): the tract's tube (VTK, STL) from the
- * tract and strain stages, the trajectory's path (VTK) from its record, the Pulse and BioGears
- * scenarios from the bleeding stage. JSON and CSV are the section object of the result document
- * (result_json.c, built once from the same typed results). The bytes are those wt_report_export
- * writes from the document.
+/* result_export.c - wt_result_export(): a section of a result in one of its formats. The
+ * trajectory's path (VTK) is written from its record and the Pulse and BioGears scenarios from
+ * the bleeding stage (result_data.h); JSON, CSV, the tract's tube, the strain's cylinders and
+ * the time series from the result document (result_json.c, built once from the same typed
+ * results), through wt_report_export. The bytes are those wt_report_export writes.
  */
 #include <stdlib.h>
 
@@ -38,8 +37,7 @@ wt_status wt_result_export(const wt_result *r, const char *section, wt_format f,
         if (wt_section_at(i) == row) id = (wt_section_id)i;
     wt_status s = wt__export_check(section, f, row && has_section(r, id), err);
     if (s != WT_OK) return s;
-    wt_export_src src = {NULL, section, NULL, NULL, NULL};
-    wt_tube_src tube = {0};
+    wt_export_src src = {NULL, section, NULL, NULL};
     wt_bleed_src bleed;
     wt_traj own;
     wt__traj_init(&own);
@@ -54,9 +52,6 @@ wt_status wt_result_export(const wt_result *r, const char *section, wt_format f,
         json_t *doc = wt_result_json(r);
         if (!doc) return wt_error_set(err, WT_ENOMEM, "", "out of memory");
         src.sec = json_object_get(doc, section);
-    } else if (id == WT_SECTION_TRACT) {
-        s = wt__tube_src_typed(r->tract.tract, r->tract.strain, &tube, err);
-        src.tube = &tube;
     } else if (id == WT_SECTION_TRAJECTORY) {
         src.traj = wt__result_record(r, &own, &s);
         if (s != WT_OK) s = wt_error_set(err, s, "", "out of memory");
@@ -65,7 +60,6 @@ wt_status wt_result_export(const wt_result *r, const char *section, wt_format f,
         src.bleed = &bleed;
     }
     if (s == WT_OK) s = wt__export_write(&src, f, buf, len, err);
-    wt__tube_src_free(&tube);
     wt__traj_clear(&own);
     return s;
 }
