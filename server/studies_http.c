@@ -99,16 +99,22 @@ static json_t *status_doc(wtd_studies *st, const wtd_study_row *row, wtd_err *e)
                      "rel", "analysis", "href", links[3], "rel", "members");
 }
 
+/* The study's stored row: 1, or 0 with the answer written (404 not-found, or the store's failure). */
+static int study_row(wtd_studies *st, int64_t id, wtd_study_row *row, wtd_resp *resp)
+{
+    wtd_err e;
+    wtd_rc rc = st->store->ops->study_get(st->store, id, row, &e);
+    if (rc == WTD_NOTFOUND) wtd_resp_error(resp, 404, "not-found", NULL, "no study %lld", (long long)id);
+    else if (rc != WTD_OK) store_failure(resp, &e);
+    return rc == WTD_OK;
+}
+
 static void get_one(wtd_studies *st, int64_t id, int status, wtd_resp *resp)
 {
     wtd_study_row row;
     wtd_err e;
-    wtd_rc rc = st->store->ops->study_get(st->store, id, &row, &e);
-    if (rc == WTD_NOTFOUND) {
-        wtd_resp_error(resp, 404, "not-found", NULL, "no study %lld", (long long)id);
-        return;
-    }
-    json_t *doc = rc == WTD_OK ? status_doc(st, &row, &e) : NULL;
+    if (!study_row(st, id, &row, resp)) return;
+    json_t *doc = status_doc(st, &row, &e);
     free(row.study_json);
     if (!doc) store_failure(resp, &e);
     else resp_json(resp, status, doc);
@@ -409,16 +415,7 @@ static void table_release(wtd_stream *base)
 static void table(wtd_studies *st, int64_t id, wtd_resp *resp)
 {
     wtd_study_row row;
-    wtd_err e;
-    wtd_rc rc = st->store->ops->study_get(st->store, id, &row, &e);
-    if (rc == WTD_NOTFOUND) {
-        wtd_resp_error(resp, 404, "not-found", NULL, "no study %lld", (long long)id);
-        return;
-    }
-    if (rc != WTD_OK) {
-        store_failure(resp, &e);
-        return;
-    }
+    if (!study_row(st, id, &row, resp)) return;
     table_stream *ts = calloc(1, sizeof *ts);
     wt_error err;
     wt_error_clear(&err);
